@@ -1,0 +1,100 @@
+// Declared parameters of a program (ParamTable) and their resolved values (Params).
+// Every program declares its parameters once, with type, default, unit and meaning; values
+// come from a YAML file and `--set key=value` overrides, are checked strictly (unknown key,
+// wrong type, non-finite number) and are written back out canonically with every default,
+// so provenance and driver fingerprints see exactly what ran.
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace graintrace {
+
+enum class ParamType { integer, real, boolean, string, real_list, string_list };
+
+/// Name of a type as written in `--describe-params` output ("integer", "real", ...).
+[[nodiscard]] std::string_view param_type_name(ParamType type);
+
+using ParamValue = std::variant<std::int64_t, double, bool, std::string, std::vector<double>,
+                                std::vector<std::string>>;
+
+/// One declared parameter.
+struct ParamSpec {
+  std::string name;         ///< key in YAML and in --set
+  ParamType type;           ///< value type
+  ParamValue default_value; ///< value when not given
+  std::string unit;         ///< SI unit, "" when dimensionless
+  std::string description;  ///< one line: what it means
+};
+
+/// The parameters a program accepts.
+class ParamTable {
+ public:
+  ParamTable& integer(std::string name, std::int64_t value, std::string unit, std::string description);
+  ParamTable& real(std::string name, double value, std::string unit, std::string description);
+  ParamTable& boolean(std::string name, bool value, std::string description);
+  ParamTable& string(std::string name, std::string value, std::string description);
+  ParamTable& real_list(std::string name, std::vector<double> value, std::string unit, std::string description);
+  ParamTable& string_list(std::string name, std::vector<std::string> value, std::string description);
+
+  [[nodiscard]] const std::vector<ParamSpec>& specs() const { return specs_; }
+  [[nodiscard]] const ParamSpec* find(std::string_view name) const;
+  /// The table as YAML (a list of {name, type, default, unit, description}), for the driver.
+  [[nodiscard]] std::string describe_yaml() const;
+  /// Rebuild a table from `describe_yaml()` output; `source` names it in errors.
+  [[nodiscard]] static ParamTable from_describe_yaml(const std::string& text, const std::string& source);
+
+ private:
+  ParamTable& add(ParamSpec spec);
+  std::vector<ParamSpec> specs_;
+};
+
+/// Converts one YAML value to the declared type; throws bad_input naming `where` and the key.
+[[nodiscard]] ParamValue convert_param(const ParamSpec& spec, const YAML::Node& node, const std::string& where);
+
+/// Resolved parameter values: every declared key present, defaults filled in.
+class Params {
+ public:
+  Params() = default;
+  /// Resolve from a YAML mapping (`source` names it in errors: a file name) and overrides
+  /// "key=value" (each parsed as YAML). Throws bad_input with file:line:column and key.
+  [[nodiscard]] static Params resolve(const ParamTable& table, const YAML::Node& given,
+                                      const std::string& source,
+                                      const std::vector<std::string>& overrides = {});
+  /// Resolve from a YAML file (empty path: defaults only).
+  [[nodiscard]] static Params resolve_file(const ParamTable& table, const std::string& path,
+                                           const std::vector<std::string>& overrides = {});
+
+  [[nodiscard]] std::int64_t integer(const std::string& name) const;
+  [[nodiscard]] double real(const std::string& name) const;
+  [[nodiscard]] bool boolean(const std::string& name) const;
+  [[nodiscard]] const std::string& string(const std::string& name) const;
+  [[nodiscard]] const std::vector<double>& real_list(const std::string& name) const;
+  [[nodiscard]] const std::vector<std::string>& string_list(const std::string& name) const;
+  [[nodiscard]] const std::map<std::string, ParamValue>& values() const { return values_; }
+
+  /// Canonical YAML: keys sorted, reals in shortest round-trip form, one key per line.
+  [[nodiscard]] std::string canonical_yaml() const;
+  /// Name of the source the values came from, for error messages ("params.yaml").
+  [[nodiscard]] const std::string& source() const { return source_; }
+
+ private:
+  [[nodiscard]] const ParamValue& at(const std::string& name) const;
+  std::map<std::string, ParamValue> values_;
+  std::string source_;
+};
+
+/// Shortest decimal text that reads back to exactly `value`.
+[[nodiscard]] std::string format_real(double value);
+/// YAML text of a value in canonical form ("0.6", "[1, 2]", "\"text\"").
+[[nodiscard]] std::string format_param(const ParamValue& value);
+/// "file:line:column" of a YAML node (1-based), or just the file when the node has no mark.
+[[nodiscard]] std::string yaml_where(const std::string& file, const YAML::Node& node);
+
+}  // namespace graintrace

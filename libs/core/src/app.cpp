@@ -1,0 +1,115 @@
+#include "graintrace/core/app.hpp"
+
+#include <omp.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <ctime>
+#include <iostream>
+
+#include "graintrace/core/error.hpp"
+#include "graintrace/core/log.hpp"
+#include "graintrace/core/sha256.hpp"
+#include "graintrace/core/version.hpp"
+
+namespace graintrace {
+
+namespace {
+
+std::string utc_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm parts{};
+  gmtime_r(&now, &parts);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &parts);
+  return buffer;
+}
+
+std::string host_name() {
+  char buffer[256] = {};
+  gethostname(buffer, sizeof buffer - 1);
+  return buffer;
+}
+
+void print_error(const std::string& program, const std::string& message) {
+  if (spdlog::default_logger_raw() != nullptr && spdlog::default_logger()->name() == program)
+    spdlog::error("{}", message);
+  else
+    std::cerr << program << " error: " << message << "\n";
+}
+
+}  // namespace
+
+int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void(AppContext&)>& body) {
+  CLI::App cli(spec.summary, spec.name);
+  std::vector<std::string> inputs;
+  std::string output, params_file, log_level = "info", log_file, fingerprint;
+  std::vector<std::string> overrides;
+  int threads = 0;
+  bool describe = false, check = false;
+  cli.set_version_flag("--version", std::string(spec.name) + " " + version());
+  if (spec.max_inputs > 0) cli.add_option("-i,--input", inputs, "input file(s)");
+  if (spec.needs_output) cli.add_option("-o,--output", output, "output file (written atomically)");
+  cli.add_option("--params", params_file, "YAML file of parameters");
+  cli.add_option("--set", overrides, "override one parameter: key=value (repeatable)");
+  cli.add_option("--threads", threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)")->check(CLI::NonNegativeNumber);
+  cli.add_option("--log-level", log_level, "trace, debug, info, warn, error or off");
+  cli.add_option("--log-file", log_file, "also log to this file");
+  cli.add_option("--fingerprint", fingerprint, "driver fingerprint to record in the output");
+  cli.add_flag("--describe-params", describe, "print the declared parameters as YAML and exit");
+  cli.add_flag("--check", check, "validate parameters and inputs, then exit");
+  std::string params_help = "\nParameters (--params FILE or --set key=value):\n";
+  for (const auto& p : spec.params.specs())
+    params_help += "  " + p.name + " (" + std::string(param_type_name(p.type)) + (p.unit.empty() ? "" : ", " + p.unit) +
+                   ", default " + format_param(p.default_value) + "): " + p.description + "\n";
+  cli.footer(params_help);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = cli.exit(e);
+    return rc == 0 ? 0 : static_cast<int>(ExitCode::bad_input);
+  }
+  if (describe) {
+    std::cout << spec.params.describe_yaml() << "\n";
+    return 0;
+  }
+  try {
+    setup_logging(spec.name, log_level, log_file);
+    AppContext context;
+    context.params = Params::resolve_file(spec.params, params_file, overrides);
+    if (inputs.size() < spec.min_inputs || inputs.size() > spec.max_inputs)
+      throw bad_input("expected " + std::to_string(spec.min_inputs) +
+                      (spec.max_inputs != spec.min_inputs ? " to " + std::to_string(spec.max_inputs) : "") +
+                      " input file(s) with -i, got " + std::to_string(inputs.size()));
+    if (spec.needs_output && output.empty()) throw bad_input("an output file is required (-o FILE)");
+    for (const auto& input : inputs) {
+      if (!std::filesystem::is_regular_file(input)) throw bad_input(input + ": input file does not exist");
+      context.inputs.emplace_back(input);
+    }
+    context.output = output;
+    if (check) return 0;
+    if (threads > 0) omp_set_num_threads(threads);
+    context.threads = omp_get_max_threads();
+    Provenance& prov = context.provenance;
+    prov.program = spec.name;
+    prov.version = version();
+    prov.parameters = context.params.canonical_yaml();
+    prov.fingerprint = fingerprint;
+    for (const auto& input : context.inputs) prov.inputs.emplace_back(input.string(), sha256_file(input));
+    for (int k = 0; k < argc; ++k) prov.run_command_line += (k ? " " : "") + std::string(argv[k]);
+    prov.run_host = host_name();
+    prov.run_started_utc = utc_now();
+    body(context);
+    return 0;
+  } catch (const Error& e) {
+    print_error(spec.name, e.what());
+    return static_cast<int>(e.code());
+  } catch (const std::exception& e) {
+    print_error(spec.name, std::string("internal error: ") + e.what());
+    return static_cast<int>(ExitCode::failure);
+  }
+}
+
+}  // namespace graintrace

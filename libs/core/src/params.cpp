@@ -1,0 +1,272 @@
+#include "graintrace/core/params.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "graintrace/core/error.hpp"
+
+namespace graintrace {
+
+std::string_view param_type_name(ParamType type) {
+  switch (type) {
+    case ParamType::integer: return "integer";
+    case ParamType::real: return "real";
+    case ParamType::boolean: return "boolean";
+    case ParamType::string: return "string";
+    case ParamType::real_list: return "real_list";
+    case ParamType::string_list: return "string_list";
+  }
+  return "?";
+}
+
+static ParamType param_type_from_name(const std::string& name, const std::string& where) {
+  for (auto type : {ParamType::integer, ParamType::real, ParamType::boolean, ParamType::string,
+                    ParamType::real_list, ParamType::string_list})
+    if (param_type_name(type) == name) return type;
+  throw bad_input(where + ": unknown parameter type '" + name + "'");
+}
+
+ParamTable& ParamTable::add(ParamSpec spec) {
+  if (find(spec.name) != nullptr) throw std::logic_error("parameter declared twice: " + spec.name);
+  specs_.push_back(std::move(spec));
+  return *this;
+}
+ParamTable& ParamTable::integer(std::string name, std::int64_t value, std::string unit, std::string description) {
+  return add({std::move(name), ParamType::integer, value, std::move(unit), std::move(description)});
+}
+ParamTable& ParamTable::real(std::string name, double value, std::string unit, std::string description) {
+  return add({std::move(name), ParamType::real, value, std::move(unit), std::move(description)});
+}
+ParamTable& ParamTable::boolean(std::string name, bool value, std::string description) {
+  return add({std::move(name), ParamType::boolean, value, "", std::move(description)});
+}
+ParamTable& ParamTable::string(std::string name, std::string value, std::string description) {
+  return add({std::move(name), ParamType::string, std::move(value), "", std::move(description)});
+}
+ParamTable& ParamTable::real_list(std::string name, std::vector<double> value, std::string unit, std::string description) {
+  return add({std::move(name), ParamType::real_list, std::move(value), std::move(unit), std::move(description)});
+}
+ParamTable& ParamTable::string_list(std::string name, std::vector<std::string> value, std::string description) {
+  return add({std::move(name), ParamType::string_list, std::move(value), "", std::move(description)});
+}
+
+const ParamSpec* ParamTable::find(std::string_view name) const {
+  for (const auto& spec : specs_)
+    if (spec.name == name) return &spec;
+  return nullptr;
+}
+
+std::string ParamTable::describe_yaml() const {
+  YAML::Emitter out;
+  out << YAML::BeginSeq;
+  for (const auto& spec : specs_) {
+    out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << spec.name << YAML::Key << "type"
+        << YAML::Value << std::string(param_type_name(spec.type)) << YAML::Key << "default"
+        << YAML::Value << format_param(spec.default_value) << YAML::Key << "unit" << YAML::Value
+        << spec.unit << YAML::Key << "description" << YAML::Value << spec.description
+        << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  return out.c_str();
+}
+
+ParamTable ParamTable::from_describe_yaml(const std::string& text, const std::string& source) {
+  ParamTable table;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw bad_input(source + ": parameter description is not YAML: " + e.msg);
+  }
+  if (!root.IsSequence()) throw bad_input(source + ": parameter description is not a list");
+  for (const auto& item : root) {
+    ParamSpec spec;
+    spec.name = item["name"].as<std::string>();
+    spec.type = param_type_from_name(item["type"].as<std::string>(), source);
+    spec.unit = item["unit"] ? item["unit"].as<std::string>() : "";
+    spec.description = item["description"] ? item["description"].as<std::string>() : "";
+    spec.default_value = convert_param(spec, YAML::Load(item["default"].as<std::string>()), source);
+    table.add(std::move(spec));
+  }
+  return table;
+}
+
+std::string yaml_where(const std::string& file, const YAML::Node& node) {
+  const auto mark = node.Mark();
+  if (mark.is_null()) return file;
+  return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+namespace {
+
+std::string scalar_text(const YAML::Node& node) { return node.IsScalar() ? node.Scalar() : "<not a scalar>"; }
+
+[[noreturn]] void wrong_type(const ParamSpec& spec, const YAML::Node& node, const std::string& where,
+                             const std::string& expected) {
+  throw bad_input(where + ": key '" + spec.name + "': expected " + expected + ", found '" +
+                  (node.IsScalar() ? node.Scalar() : node.IsSequence() ? "a list" : "a mapping") + "'");
+}
+
+double to_real(const ParamSpec& spec, const YAML::Node& node, const std::string& where) {
+  if (!node.IsScalar()) wrong_type(spec, node, where, "a real number");
+  const std::string text = scalar_text(node);
+  double value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size()) wrong_type(spec, node, where, "a real number");
+  if (!std::isfinite(value))
+    throw bad_input(where + ": key '" + spec.name + "': expected a finite number, found '" + text + "'");
+  return value;
+}
+
+}  // namespace
+
+ParamValue convert_param(const ParamSpec& spec, const YAML::Node& node, const std::string& where) {
+  switch (spec.type) {
+    case ParamType::integer: {
+      if (!node.IsScalar()) wrong_type(spec, node, where, "an integer");
+      const std::string text = node.Scalar();
+      std::int64_t value = 0;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (ec != std::errc() || end != text.data() + text.size()) wrong_type(spec, node, where, "an integer");
+      return value;
+    }
+    case ParamType::real: return to_real(spec, node, where);
+    case ParamType::boolean: {
+      if (!node.IsScalar()) wrong_type(spec, node, where, "true or false");
+      const std::string& text = node.Scalar();
+      if (text == "true") return true;
+      if (text == "false") return false;
+      wrong_type(spec, node, where, "true or false");
+    }
+    case ParamType::string:
+      if (!node.IsScalar()) wrong_type(spec, node, where, "a string");
+      return node.Scalar();
+    case ParamType::real_list: {
+      if (!node.IsSequence()) wrong_type(spec, node, where, "a list of real numbers");
+      std::vector<double> values;
+      for (const auto& item : node) values.push_back(to_real(spec, item, where));
+      return values;
+    }
+    case ParamType::string_list: {
+      if (!node.IsSequence()) wrong_type(spec, node, where, "a list of strings");
+      std::vector<std::string> values;
+      for (const auto& item : node) {
+        if (!item.IsScalar()) wrong_type(spec, item, where, "a list of strings");
+        values.push_back(item.Scalar());
+      }
+      return values;
+    }
+  }
+  throw std::logic_error("unhandled parameter type");
+}
+
+Params Params::resolve(const ParamTable& table, const YAML::Node& given, const std::string& source,
+                       const std::vector<std::string>& overrides) {
+  Params params;
+  params.source_ = source;
+  for (const auto& spec : table.specs()) params.values_[spec.name] = spec.default_value;
+  if (given && !given.IsNull()) {
+    if (!given.IsMap()) throw bad_input(yaml_where(source, given) + ": parameters must be a mapping of key: value");
+    for (const auto& item : given) {
+      const std::string key = item.first.as<std::string>();
+      const ParamSpec* spec = table.find(key);
+      if (spec == nullptr) throw bad_input(yaml_where(source, item.first) + ": unknown key '" + key + "'");
+      params.values_[key] = convert_param(*spec, item.second, yaml_where(source, item.second));
+    }
+  }
+  for (const auto& text : overrides) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0) throw bad_input("--set " + text + ": expected key=value");
+    const std::string key = text.substr(0, eq);
+    const ParamSpec* spec = table.find(key);
+    if (spec == nullptr) throw bad_input("--set " + text + ": unknown key '" + key + "'");
+    YAML::Node node;
+    try {
+      node = YAML::Load(text.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      throw bad_input("--set " + text + ": value is not YAML: " + e.msg);
+    }
+    params.values_[key] = convert_param(*spec, node, "--set " + key);
+  }
+  return params;
+}
+
+Params Params::resolve_file(const ParamTable& table, const std::string& path,
+                            const std::vector<std::string>& overrides) {
+  if (path.empty()) return resolve(table, YAML::Node(), "defaults", overrides);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw bad_input(path + ": cannot be read");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string content = text.str();
+  if (content.find('\0') != std::string::npos) throw bad_input(path + ": is binary, expected YAML text");
+  YAML::Node root;
+  try {
+    root = YAML::Load(content);
+  } catch (const YAML::Exception& e) {
+    throw bad_input(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                    ": malformed YAML: " + e.msg);
+  }
+  return resolve(table, root, path, overrides);
+}
+
+const ParamValue& Params::at(const std::string& name) const {
+  const auto it = values_.find(name);
+  if (it == values_.end()) throw std::logic_error("parameter not declared: " + name);
+  return it->second;
+}
+std::int64_t Params::integer(const std::string& name) const { return std::get<std::int64_t>(at(name)); }
+double Params::real(const std::string& name) const { return std::get<double>(at(name)); }
+bool Params::boolean(const std::string& name) const { return std::get<bool>(at(name)); }
+const std::string& Params::string(const std::string& name) const { return std::get<std::string>(at(name)); }
+const std::vector<double>& Params::real_list(const std::string& name) const {
+  return std::get<std::vector<double>>(at(name));
+}
+const std::vector<std::string>& Params::string_list(const std::string& name) const {
+  return std::get<std::vector<std::string>>(at(name));
+}
+
+std::string format_real(double value) {
+  char buffer[64];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  std::string text(buffer, end);
+  // Keep reals recognisable as reals when read back as YAML.
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
+}
+
+static std::string quote(const std::string& text) {
+  YAML::Emitter out;
+  out << YAML::DoubleQuoted << text;
+  return out.c_str();
+}
+
+std::string format_param(const ParamValue& value) {
+  struct Visitor {
+    std::string operator()(std::int64_t v) const { return std::to_string(v); }
+    std::string operator()(double v) const { return format_real(v); }
+    std::string operator()(bool v) const { return v ? "true" : "false"; }
+    std::string operator()(const std::string& v) const { return quote(v); }
+    std::string operator()(const std::vector<double>& v) const {
+      std::string out = "[";
+      for (std::size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + format_real(v[k]);
+      return out + "]";
+    }
+    std::string operator()(const std::vector<std::string>& v) const {
+      std::string out = "[";
+      for (std::size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + quote(v[k]);
+      return out + "]";
+    }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+std::string Params::canonical_yaml() const {
+  std::string out;
+  for (const auto& [key, value] : values_) out += key + ": " + format_param(value) + "\n";
+  return out;
+}
+
+}  // namespace graintrace

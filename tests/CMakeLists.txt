@@ -1,0 +1,7 @@
+# One GoogleTest binary per library; tests/pipeline holds end-to-end tests on tiny scenes.
+file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir IN LISTS test_dirs)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
