@@ -15,6 +15,7 @@ endif()
 
 option(GRAINTRACE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRAINTRACE_BUILD_BENCH "Build the benchmarks in bench/" ON)
+set(GRAINTRACE_EXCLUDE "" CACHE STRING "Module, app or test folder names to leave out of this build (developer aid)")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -29,7 +30,6 @@ add_library(graintrace_warnings INTERFACE)
 target_compile_options(graintrace_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 include(cmake/version.cmake)
-include(cmake/embed_schemas.cmake)
 
 add_subdirectory(libs)
 add_subdirectory(apps)

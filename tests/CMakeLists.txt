@@ -1,7 +1,8 @@
 # One GoogleTest binary per library; tests/pipeline holds end-to-end tests on tiny scenes.
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS test_dirs)
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+  get_filename_component(dir_name ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT dir_name IN_LIST GRAINTRACE_EXCLUDE)
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -50,7 +50,7 @@ int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void
   int threads = 0;
   bool describe = false, check = false;
   cli.set_version_flag("--version", std::string(spec.name) + " " + version());
-  if (spec.max_inputs > 0) cli.add_option("-i,--input", inputs, "input file(s)");
+  if (spec.max_inputs > 0) cli.add_option("-i,--input,inputs", inputs, "input file(s), with -i or positional");
   if (spec.needs_output) cli.add_option("-o,--output", output, "output file (written atomically)");
   cli.add_option("--params", params_file, "YAML file of parameters");
   cli.add_option("--set", overrides, "override one parameter: key=value (repeatable)");
@@ -60,6 +60,7 @@ int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void
   cli.add_option("--fingerprint", fingerprint, "driver fingerprint to record in the output");
   cli.add_flag("--describe-params", describe, "print the declared parameters as YAML and exit");
   cli.add_flag("--check", check, "validate parameters and inputs, then exit");
+  if (spec.extra_options) spec.extra_options(cli);
   std::string params_help = "\nParameters (--params FILE or --set key=value):\n";
   for (const auto& p : spec.params.specs())
     params_help += "  " + p.name + " (" + std::string(param_type_name(p.type)) + (p.unit.empty() ? "" : ", " + p.unit) +
@@ -75,6 +76,7 @@ int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void
     std::cout << spec.params.describe_yaml() << "\n";
     return 0;
   }
+  const std::string parameter_source = params_file.empty() ? std::string("parameters") : params_file;
   try {
     setup_logging(spec.name, log_level, log_file);
     AppContext context;
@@ -104,7 +106,9 @@ int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void
     body(context);
     return 0;
   } catch (const Error& e) {
-    print_error(spec.name, e.what());
+    // Libraries report parameter problems as "key 'name': ..."; add where the parameters came from.
+    const std::string message = e.what();
+    print_error(spec.name, message.rfind("key '", 0) == 0 ? parameter_source + ": " + message : message);
     return static_cast<int>(e.code());
   } catch (const std::exception& e) {
     print_error(spec.name, std::string("internal error: ") + e.what());

@@ -13,6 +13,10 @@
 
 #include "graintrace/core/params.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace graintrace {
 
 /// What an output file records about how it was made. `run_*` fields vary from run to run
@@ -36,6 +40,8 @@ struct AppSpec {
   std::size_t min_inputs = 0;  ///< fewest -i files
   std::size_t max_inputs = 0;  ///< most -i files
   bool needs_output = true;    ///< whether -o is required
+  /// Program-specific command-line options beyond the common ones (may be empty).
+  std::function<void(CLI::App&)> extra_options;
 };
 
 /// Everything a program's body receives.

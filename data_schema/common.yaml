@@ -1,0 +1,44 @@
+# Rules every graintrace HDF5 file follows; merged into each kind's schema by libs/io.
+schema: graintrace.common
+version: 1
+abstract: true
+description: >
+  Every file carries its kind in the root attributes `schema` (string) and `schema_version`
+  (int64), H5MD metadata (/h5md with version [1, 1], /h5md/creator with the producing program
+  and its version, /h5md/author), and provenance. /provenance holds what defines the result:
+  program, version (git describe at build time), the resolved parameters as canonical YAML with
+  every default written out, the driver fingerprint ("" when run by hand) and, in
+  /provenance/inputs/<k>, the path and SHA-256 of each input file. /provenance/run holds what
+  varies from run to run (command line, host, start and finish time, wall seconds), kept apart
+  so comparisons of results can skip it. Every dataset has a `unit` attribute (SI; "1" for
+  dimensionless numbers, "" for identifiers and flags).
+dimensions: {}
+groups:
+  /:
+    attributes:
+      schema: {type: string}
+      schema_version: {type: int64}
+  /h5md:
+    attributes:
+      version: {type: int64, shape: [2]}
+  /h5md/creator:
+    attributes:
+      name: {type: string}
+      version: {type: string}
+  /provenance:
+    attributes:
+      program: {type: string}
+      version: {type: string}
+      parameters: {type: string}
+      fingerprint: {type: string}
+  /provenance/inputs:
+    attributes:
+      count: {type: int64}
+  /provenance/run:
+    attributes:
+      command_line: {type: string}
+      host: {type: string}
+      started_utc: {type: string}
+      finished_utc: {type: string}
+      wall_seconds: {type: float64}
+datasets: {}

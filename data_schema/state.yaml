@@ -1,0 +1,31 @@
+# A simulation state: everything needed to continue a simulation, contact history included.
+schema: graintrace.state
+version: 1
+extends: [graintrace.particles]
+description: >
+  The particle layout of particles.yaml plus the cell's motion and the contact history. /cell/velocity_gradient is L (H' = L H, rows i, columns j:
+  L[i][j] = d v_i / d x_j); /cell/reference_edges is the box at the start of the current
+  loading, so log strains are eps_ii = ln(H_ii / H0_ii). /contacts holds one row per active
+  contact, identified by particle ids (first < second) and sub-sphere indices within each
+  particle's shape; `image` is the periodic image n (integers) such that the branch vector is
+  x_second + H n - x_first; `tangential_displacement` is the stored elastic tangential
+  displacement in the world frame (the model's history); `sliding` is 1 when the contact is at
+  the Coulomb limit. /simulation records step, time, the stage that wrote the state and the
+  contact model in force.
+dimensions:
+  C: contacts
+groups:
+  /simulation:
+    attributes:
+      step: {type: int64}
+      time: {type: float64}
+      stage: {type: string}
+      contact_model: {type: string}
+datasets:
+  /cell/velocity_gradient: {dtype: float64, shape: [3, 3], unit: s-1, description: "L, row-major"}
+  /cell/reference_edges: {dtype: float64, shape: [3, 3], unit: m, description: "box edges (rows) at the start of loading"}
+  /contacts/particle_id: {dtype: int64, shape: [C, 2], unit: "", description: "ids of the two particles, first < second"}
+  /contacts/sub_sphere: {dtype: int32, shape: [C, 2], unit: "", description: "sub-sphere index within each particle's shape"}
+  /contacts/image: {dtype: int32, shape: [C, 3], unit: "", description: "periodic image n of the second particle"}
+  /contacts/tangential_displacement: {dtype: float64, shape: [C, 3], unit: m, description: "stored elastic tangential displacement, world frame"}
+  /contacts/sliding: {dtype: uint8, shape: [C], unit: "", description: "1 at the Coulomb limit"}
