@@ -60,9 +60,9 @@ void wrap_positions(io::ParticleData& p) {
   const Eigen::Matrix3d inverse = cell.inverse();
   for (std::size_t k = 0; k < p.size(); ++k) {
     Eigen::Map<Eigen::Vector3d> x(&p.position[3 * k]);
-    Eigen::Vector3d s = inverse * x;
-    for (int a = 0; a < 3; ++a) s[a] -= std::floor(s[a]);
-    x = cell * s;
+    const Eigen::Vector3d s = inverse * x;
+    const Eigen::Vector3d shift(std::floor(s[0]), std::floor(s[1]), std::floor(s[2]));
+    if (!shift.isZero()) x -= cell * shift;  // positions inside the cell stay bit for bit
   }
 }
 

@@ -1,0 +1,240 @@
+// Tests of the contact-network analyses (graph.hpp): hop distances on a chain and a cubic
+// lattice (closed form: |i − j| and the Manhattan distance), a hand-solved weighted shortest
+// path, force-chain selection on a chain with known harmonic means, χ = 1 with zero spread
+// for affine motion, a hand-computed non-affine χ, rattler removal and thread independence.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "graintrace/analysis/graph.hpp"
+#include "graintrace/core/error.hpp"
+
+namespace ga = graintrace::analysis;
+using Eigen::Vector3d;
+
+namespace {
+
+// Path 0-1-...-(n-1) along x, edge (k, k+1) carrying force(k).
+template <class F>
+ga::ContactGraph chain(std::size_t n, F force) {
+  std::vector<ga::GraphContact> c;
+  for (std::uint32_t k = 0; k + 1 < n; ++k) c.push_back({k, k + 1, force(k), Vector3d(1, 0, 0)});
+  return ga::ContactGraph::build(n, c);
+}
+
+// Simple cubic lattice side^3, unit spacing, force 1 on every bond.
+ga::ContactGraph lattice(int side, std::vector<Vector3d>* positions = nullptr) {
+  auto id = [side](int x, int y, int z) { return static_cast<std::uint32_t>((z * side + y) * side + x); };
+  std::vector<ga::GraphContact> c;
+  if (positions) positions->assign(static_cast<std::size_t>(side * side * side), Vector3d::Zero());
+  for (int z = 0; z < side; ++z)
+    for (int y = 0; y < side; ++y)
+      for (int x = 0; x < side; ++x) {
+        if (positions) (*positions)[id(x, y, z)] = Vector3d(x, y, z);
+        if (x + 1 < side) c.push_back({id(x, y, z), id(x + 1, y, z), 1.0, Vector3d(1, 0, 0)});
+        if (y + 1 < side) c.push_back({id(x, y, z), id(x, y + 1, z), 1.0, Vector3d(0, 1, 0)});
+        if (z + 1 < side) c.push_back({id(x, y, z), id(x, y, z + 1), 1.0, Vector3d(0, 0, 1)});
+      }
+  return ga::ContactGraph::build(static_cast<std::size_t>(side * side * side), c);
+}
+
+}  // namespace
+
+// Chain: A_PQ = |P − Q|; pairs at distance d number n − d.
+TEST(Graph, ChainHopDistances) {
+  const auto g = chain(10, [](std::uint32_t) { return 1.0; });
+  std::uint32_t expected_source = 0;
+  ga::for_each_hop_distances(g, [&](std::uint32_t s, std::span<const std::int32_t> d) {
+    EXPECT_EQ(s, expected_source++);
+    for (std::uint32_t v = 0; v < 10; ++v) {
+      EXPECT_EQ(d[v], std::abs(static_cast<int>(v) - static_cast<int>(s)));
+    }
+  });
+  EXPECT_EQ(expected_source, 10u);
+  const auto counts = ga::hop_distance_counts(g, 9);
+  for (int d = 1; d <= 9; ++d) EXPECT_EQ(counts[static_cast<std::size_t>(d)], 10u - d);
+}
+
+// Cubic lattice: A_PQ is the Manhattan distance between lattice sites.
+TEST(Graph, LatticeHopDistancesAreManhattan) {
+  const int side = 5;
+  const auto g = lattice(side);
+  std::vector<std::int32_t> d;
+  for (std::uint32_t s : {0u, 62u, 124u, 37u}) {
+    ga::hop_distances(g, s, d);
+    const int sx = static_cast<int>(s) % side, sy = (static_cast<int>(s) / side) % side,
+              sz = static_cast<int>(s) / (side * side);
+    for (int v = 0; v < side * side * side; ++v) {
+      const int x = v % side, y = (v / side) % side, z = v / (side * side);
+      EXPECT_EQ(d[static_cast<std::size_t>(v)], std::abs(x - sx) + std::abs(y - sy) + std::abs(z - sz));
+    }
+  }
+  ga::hop_distances(g, 0, d, 2);  // depth-limited search leaves farther nodes at −1
+  EXPECT_EQ(d[3], -1);
+  EXPECT_EQ(d[2], 2);
+}
+
+// Hand-solved: 0-1-2 with forces 1 (F = 2) versus detour 0-3-4-2 with forces 10 (F = 0.3).
+// A_02 = 2, F_02 = 0.3 along 3 edges: paper's f̄ = A/F = 2/0.3; path-harmonic f̄ = 3/0.3 = 10.
+TEST(Graph, WeightedShortestPath) {
+  std::vector<ga::GraphContact> c = {{0, 1, 1.0}, {1, 2, 1.0}, {0, 3, 10.0},
+                                     {3, 4, 10.0}, {4, 2, 10.0}};
+  const auto g = ga::ContactGraph::build(5, c);
+  const std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs = {{2, 0}, {0, 1}};
+  const auto m = ga::chain_measures(g, pairs);
+  EXPECT_EQ(m[0].p, 0u);
+  EXPECT_EQ(m[0].q, 2u);
+  EXPECT_EQ(m[0].hops, 2);
+  EXPECT_NEAR(m[0].weighted_distance, 0.3, 1e-15);
+  EXPECT_EQ(m[0].weighted_path_edges, 3);
+  EXPECT_NEAR(m[0].intensity, 2.0 / 0.3, 1e-12);
+  // 0→1: direct 1/1 = 1 versus 0-3-4-2-1 = 0.3 + 1 = 1.3: the direct edge wins.
+  EXPECT_NEAR(m[1].weighted_distance, 1.0, 1e-15);
+  ga::ForceChainOptions o;
+  o.hop_count = ga::ChainHopCount::weighted_path;
+  EXPECT_NEAR(ga::chain_measures(g, pairs, o)[0].intensity, 10.0, 1e-12);
+}
+
+// Contacts of one pair merge: forces add (2 + 3 = 5), contact count 2, one edge.
+TEST(Graph, MultiContactPairsMerge) {
+  std::vector<ga::GraphContact> c = {{0, 1, 2.0}, {1, 0, 3.0}, {1, 2, 1.0}};
+  const auto g = ga::ContactGraph::build(3, c);
+  EXPECT_EQ(g.edge_count(), 2u);
+  EXPECT_EQ(g.forces(0)[0], 5.0);
+  EXPECT_EQ(g.contact_count(1), 3u);
+  EXPECT_EQ(g.degree(1), 2u);
+  EXPECT_THROW((void)ga::ContactGraph::build(2, std::vector<ga::GraphContact>{{0, 2, 1.0}}),
+               graintrace::Error);
+}
+
+// K4 core {0,1,2,3} with tail 3-4-5: with min 2 contacts, iterative removal strips 5 then 4;
+// a single pass strips only 5.
+TEST(Graph, RattlerRemoval) {
+  std::vector<ga::GraphContact> c = {{0, 1, 1}, {0, 2, 1}, {0, 3, 1}, {1, 2, 1},
+                                     {1, 3, 1}, {2, 3, 1}, {3, 4, 1}, {4, 5, 1}};
+  const auto g = ga::ContactGraph::build(6, c);
+  const auto it = ga::remove_rattlers(g, 2, true);
+  EXPECT_EQ(it.removed, 2u);
+  EXPECT_EQ(it.rattler, (std::vector<std::uint8_t>{0, 0, 0, 0, 1, 1}));
+  EXPECT_EQ(it.graph.edge_count(), 6u);
+  EXPECT_EQ(it.graph.contact_count(3), 3u);
+  const auto once = ga::remove_rattlers(g, 2, false);
+  EXPECT_EQ(once.removed, 1u);
+  EXPECT_EQ(once.graph.edge_count(), 7u);
+}
+
+// Chain of 14 with force k+1 on edge (k, k+1): the 8 pairs at distance 6 are windows of 6
+// edges with f̄ = 6 / Σ 1/f; the strongest windows are the last ones. top 25 % keeps
+// ceil(2) = 2 chains: (7,13) then (6,12).
+TEST(Graph, DominantForceChainsOnAChain) {
+  const auto g = chain(14, [](std::uint32_t k) { return k + 1.0; });
+  const auto all = ga::chain_pairs_at_distance(g);
+  ASSERT_EQ(all.size(), 8u);
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    EXPECT_EQ(all[k].p, k);
+    EXPECT_EQ(all[k].q, k + 6);
+    double inv = 0.0;
+    for (std::size_t e = k; e < k + 6; ++e) inv += 1.0 / (e + 1.0);
+    EXPECT_NEAR(all[k].intensity, 6.0 / inv, 1e-12);
+  }
+  ga::ForceChainOptions o;
+  o.top_fraction = 0.25;
+  const auto top = ga::dominant_force_chains(g, o);
+  ASSERT_EQ(top.size(), 2u);
+  EXPECT_EQ(top[0].p, 7u);
+  EXPECT_EQ(top[1].p, 6u);
+  EXPECT_EQ(ga::dominant_force_chains(g).size(), 1u);  // ceil(0.1 × 8) = 1
+}
+
+// Same chain, forces reversed at the later state: union {(0,6),(1,7),(6,12),(7,13)} ranks
+// (1,2,3,4) at the reference and (4,3,2,1) later: ρ = −1. Against itself ρ = 1.
+TEST(Graph, ForceChainPersistenceSpearman) {
+  const auto a = chain(14, [](std::uint32_t k) { return k + 1.0; });
+  const auto b = chain(14, [](std::uint32_t k) { return 14.0 - k; });
+  ga::ForceChainOptions o;
+  o.top_fraction = 0.25;
+  const auto p = ga::force_chain_persistence(a, b, o);
+  EXPECT_EQ(p.union_size, 4u);
+  EXPECT_EQ(p.shared_chains, 0u);
+  EXPECT_NEAR(p.rho, -1.0, 1e-12);
+  EXPECT_NEAR(ga::force_chain_persistence(a, a, o).rho, 1.0, 1e-12);
+}
+
+// Affine motion on a 5×5×5 lattice: every pair has χ = 1 exactly, so mean 1 and std 0 at
+// each distance 1..8 (tolerance 1e-12). Pair counts match hop_distance_counts.
+TEST(Graph, AffineMotionGivesChiOne) {
+  std::vector<Vector3d> x;
+  const auto g = lattice(5, &x);
+  Eigen::Matrix3d E = Eigen::Matrix3d::Zero();
+  E.diagonal() << -1e-4, 0.4e-4, 0.6e-4;
+  E(0, 1) = 0.3e-4;
+  std::vector<Vector3d> du(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) du[k] = E * x[k];
+  const auto fl = ga::displacement_fluctuations(x, du, E);
+  const auto chi = ga::chi_by_distance(g, fl, E, 8);
+  const auto counts = ga::hop_distance_counts(g, 8);
+  ASSERT_EQ(chi.size(), 8u);
+  for (const auto& c : chi) {
+    EXPECT_EQ(c.chi.count() + c.degenerate, counts[static_cast<std::size_t>(c.distance)]);
+    EXPECT_GT(c.chi.count(), 0u);
+    EXPECT_NEAR(c.chi.mean(), 1.0, 1e-12);
+    EXPECT_NEAR(c.chi.standard_deviation(), 0.0, 1e-12);
+  }
+}
+
+// Hand-computed χ on 0-1-2 along x with E = diag(−1e-3, 0, 0): fluctuations u1 = +1e-3 e1
+// give χ01 = 0, χ12 = 2 (distance 1: mean 1, population std 1) and χ02 = 1.
+TEST(Graph, NonAffineChiHandComputed) {
+  const auto g = chain(3, [](std::uint32_t) { return 1.0; });
+  Eigen::Matrix3d E = Eigen::Matrix3d::Zero();
+  E(0, 0) = -1e-3;
+  const std::vector<Vector3d> fl = {Vector3d::Zero(), Vector3d(1e-3, 0, 0), Vector3d::Zero()};
+  const auto chi = ga::chi_by_distance(g, fl, E, 2);
+  EXPECT_NEAR(chi[0].chi.mean(), 1.0, 1e-12);
+  EXPECT_NEAR(chi[0].chi.standard_deviation(), 1.0, 1e-12);
+  EXPECT_NEAR(chi[0].chi.min(), 0.0, 1e-12);
+  EXPECT_NEAR(chi[1].chi.mean(), 1.0, 1e-12);
+  EXPECT_EQ(chi[1].chi.count(), 1u);
+}
+
+// Bit-identical results for 1 and 3 OpenMP threads on a random network of 400 particles.
+TEST(Graph, ResultsIndependentOfThreadCount) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::uint32_t n = 400;
+  std::vector<Vector3d> x(n);
+  for (auto& p : x) p = Vector3d(u(rng), u(rng), u(rng)) * 7.0;
+  std::vector<ga::GraphContact> c;
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j)
+      if ((x[j] - x[i]).norm() < 1.3) c.push_back({i, j, 0.1 + u(rng), x[j] - x[i]});
+  const auto g = ga::remove_rattlers(ga::ContactGraph::build(n, c), 2).graph;
+  Eigen::Matrix3d E = Eigen::Matrix3d::Zero();
+  E.diagonal() << -1e-4, 0.5e-4, 0.5e-4;
+  std::vector<Vector3d> fl(n);
+  for (auto& f : fl) f = Vector3d(u(rng), u(rng), u(rng)) * 1e-5;
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    auto chi = ga::chi_by_distance(g, fl, E, 8);
+    auto chains = ga::chain_pairs_at_distance(g);
+    return std::make_pair(chi, chains);
+  };
+  const int saved = omp_get_max_threads();
+  const auto one = run(1);
+  const auto three = run(3);
+  omp_set_num_threads(saved);
+  ASSERT_EQ(one.second.size(), three.second.size());
+  ASSERT_GT(one.second.size(), 0u);
+  for (std::size_t k = 0; k < one.first.size(); ++k) {
+    const double a[2] = {one.first[k].chi.mean(), one.first[k].chi.standard_deviation()};
+    const double b[2] = {three.first[k].chi.mean(), three.first[k].chi.standard_deviation()};
+    EXPECT_EQ(std::memcmp(a, b, sizeof a), 0) << "distance " << k + 1;
+  }
+  for (std::size_t k = 0; k < one.second.size(); ++k) {
+    EXPECT_EQ(one.second[k].q, three.second[k].q);
+    EXPECT_EQ(std::memcmp(&one.second[k].intensity, &three.second[k].intensity, sizeof(double)), 0);
+  }
+}
