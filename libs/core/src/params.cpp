@@ -112,6 +112,9 @@ std::string scalar_text(const YAML::Node& node) { return node.IsScalar() ? node.
 double to_real(const ParamSpec& spec, const YAML::Node& node, const std::string& where) {
   if (!node.IsScalar()) wrong_type(spec, node, where, "a real number");
   const std::string text = scalar_text(node);
+  for (const char* special : {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF", "-.inf", "-.Inf", "+.inf"})
+    if (text == special)
+      throw bad_input(where + ": key '" + spec.name + "': expected a finite number, found '" + text + "'");
   double value = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size()) wrong_type(spec, node, where, "a real number");
