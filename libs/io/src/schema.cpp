@@ -147,6 +147,30 @@ Stamp read_stamp(const File& file) {
   return {root.string_attribute("schema"), root.integer_attribute("schema_version")};
 }
 
+namespace {
+// Expands a rule path with one '*' component into the paths present in the file.
+std::vector<std::string> expand(const Group& root, const std::string& path) {
+  const auto star = path.find("/*");
+  if (star == std::string::npos) return {path};
+  const std::string parent = path.substr(0, star);
+  const std::string rest = path.substr(star + 2);
+  std::vector<std::string> paths;
+  if (!root.has(parent.empty() ? "/" : parent)) return paths;
+  for (const auto& child : root.open_group(parent.empty() ? "/" : parent).children()) {
+    const std::string candidate = parent + "/" + child;
+    if (root.has(candidate) && !root.is_dataset(candidate)) paths.push_back(candidate + rest);
+  }
+  return paths;
+}
+// The instance a wildcard path was expanded for ("/snapshots/0a" of "/snapshots/0a/id"), or "".
+std::string instance_of(const std::string& rule, const std::string& path) {
+  const auto star = rule.find("/*");
+  if (star == std::string::npos) return "";
+  const auto end = path.find('/', star + 1);
+  return path.substr(0, end);
+}
+}  // namespace
+
 void validate(const File& file, const Schema& kind) {
   const Group root = file.root();
   const Stamp found = read_stamp(file);
@@ -154,44 +178,49 @@ void validate(const File& file, const Schema& kind) {
     throw bad_input(file.name() + ": attribute /schema is " + found.name + " version " + std::to_string(found.version) +
                     ", expected " + kind.name + " version " + std::to_string(kind.version));
   std::map<std::string, std::pair<hsize_t, std::string>> bound;  // dimension -> (size, dataset that set it)
-  auto check_dimension = [&](const std::string& symbol, hsize_t size, const std::string& where,
+  auto check_dimension = [&](const std::string& symbol, const std::string& key, hsize_t size, const std::string& where,
                              const std::string& expected) {
     if (std::isdigit(static_cast<unsigned char>(symbol.front()))) {
       if (std::stoull(symbol) != size) throw bad_input(where + ", expected " + expected);
       return;
     }
-    const auto [it, inserted] = bound.emplace(symbol, std::make_pair(size, where));
+    const auto [it, inserted] = bound.emplace(key, std::make_pair(size, where));
     if (!inserted && it->second.first != size)
       throw bad_input(where + ", expected " + expected + " with " + symbol + " = " + std::to_string(it->second.first));
   };
   for (const auto& rule : kind.groups) {
-    if (!root.has(rule.path)) {
-      if (!rule.required) continue;
-      throw bad_input(file.name() + ": group " + rule.path + " is missing (schema " + kind.name + ", version " +
-                      std::to_string(kind.version) + ")");
+    for (const auto& path : expand(root, rule.path)) {
+      if (!root.has(path)) {
+        if (!rule.required) continue;
+        throw bad_input(file.name() + ": group " + path + " is missing (schema " + kind.name + ", version " +
+                        std::to_string(kind.version) + ")");
+      }
+      const Group group = root.open_group(path);
+      for (const auto& attribute : rule.attributes)
+        if (!group.has_attribute(attribute.name))
+          throw bad_input(file.name() + ": attribute " + path + "@" + attribute.name + " is missing (schema " +
+                          kind.name + ", version " + std::to_string(kind.version) + ")");
     }
-    const Group group = root.open_group(rule.path);
-    for (const auto& attribute : rule.attributes)
-      if (!group.has_attribute(attribute.name))
-        throw bad_input(file.name() + ": attribute " + rule.path + "@" + attribute.name + " is missing (schema " +
-                        kind.name + ", version " + std::to_string(kind.version) + ")");
   }
-  for (const auto& rule : kind.datasets) {
-    const std::string where = file.name() + ": dataset " + rule.path;
-    if (!root.is_dataset(rule.path)) {
-      if (!rule.required && !root.has(rule.path)) continue;
+  for (const auto& rule : kind.datasets)
+    for (const auto& path : expand(root, rule.path)) {
+    const std::string instance = instance_of(rule.path, path);  // dimensions "X*" bind per instance
+    const std::string where = file.name() + ": dataset " + path;
+    if (!root.is_dataset(path)) {
+      if (!rule.required && !root.has(path)) continue;
       throw bad_input(where + " is missing (schema " + kind.name + ", version " + std::to_string(kind.version) + ")");
     }
-    const Dtype dtype = root.dataset_dtype(rule.path);
+    const Dtype dtype = root.dataset_dtype(path);
     if (dtype != rule.dtype)
       throw bad_input(where + " has type " + dtype_name(dtype) + ", expected " + dtype_name(rule.dtype));
-    const Shape shape = root.dataset_shape(rule.path);
+    const Shape shape = root.dataset_shape(path);
     const std::string expected = rule_shape_text(rule.shape);
     if (shape.size() != rule.shape.size())
       throw bad_input(where + " has shape " + shape_text(shape) + ", expected " + expected);
     for (std::size_t k = 0; k < shape.size(); ++k)
-      check_dimension(rule.shape[k], shape[k], where + " has shape " + shape_text(shape), expected);
-    const std::string unit = root.dataset_unit(rule.path);
+      check_dimension(rule.shape[k], rule.shape[k].back() == '*' ? rule.shape[k] + instance : rule.shape[k], shape[k],
+                      where + " has shape " + shape_text(shape), expected);
+    const std::string unit = root.dataset_unit(path);
     if (unit != rule.unit)
       throw bad_input(where + " has unit '" + unit + "', expected '" + rule.unit + "'");
   }

@@ -1,0 +1,87 @@
+# Output of a loading stage (gt-triax): the final state plus the records of the loading.
+schema: graintrace.triax
+version: 1
+extends: [graintrace.state]
+description: >
+  The final state (state.yaml: it can be continued by another stage) plus what was recorded
+  while loading. Strains are logarithmic, from the box at the start of loading
+  (/cell/reference_edges): eps_ii = ln(H_ii / H0_ii), compression negative (the paper's
+  eps_11 < 0). Stress is compression-positive, components (11, 22, 33, 12, 13, 23).
+  /series: diagnostics every `interval` steps. /journal: every contact creation (kind 0) and
+  extinction (kind 1), and every crossing from weak to strong (kind 2) and back (kind 3),
+  where strong means a normal force above the mean normal force of all touching contacts at
+  that step; crossings are checked every `strong_check_interval` steps. contact_count holds
+  each particle's number of contacts just after the event. /journal/initial lists the
+  contacts touching at the start of loading. /snapshots/<name>: the particles and contacts at
+  a listed strain (attribute `strain`) with everything needed for kinematic increments
+  between two snapshots a small strain step apart (names "<k>a" and "<k>b").
+dimensions:
+  T: series samples
+  E: journal events
+  I: contacts at the start of loading
+  P*: particles in a snapshot
+  Q*: contacts in a snapshot
+groups:
+  /series:
+    attributes:
+      interval: {type: int64}
+  /journal:
+    attributes:
+      strong_check_interval: {type: int64}
+  /snapshots:
+    attributes:
+      count: {type: int64}
+  /snapshots/*:
+    attributes:
+      strain: {type: float64}
+      step: {type: int64}
+      time: {type: float64}
+datasets:
+  /series/step: {dtype: int64, shape: [T], unit: ""}
+  /series/time: {dtype: float64, shape: [T], unit: s}
+  /series/strain: {dtype: float64, shape: [T, 3], unit: "1", description: "log strains eps11, eps22, eps33"}
+  /series/stress: {dtype: float64, shape: [T, 6], unit: Pa, description: "11, 22, 33, 12, 13, 23, compression-positive"}
+  /series/pressure: {dtype: float64, shape: [T], unit: Pa}
+  /series/deviator_stress: {dtype: float64, shape: [T], unit: Pa}
+  /series/void_ratio: {dtype: float64, shape: [T], unit: "1"}
+  /series/coordination: {dtype: float64, shape: [T], unit: "1"}
+  /series/coordination_no_rattlers: {dtype: float64, shape: [T], unit: "1"}
+  /series/contact_count: {dtype: int64, shape: [T], unit: ""}
+  /series/kinetic_energy: {dtype: float64, shape: [T, 2], unit: J, description: "translational, rotational"}
+  /series/elastic_energy: {dtype: float64, shape: [T], unit: J}
+  /series/boundary_work: {dtype: float64, shape: [T], unit: J, description: "cumulative"}
+  /series/friction_work: {dtype: float64, shape: [T], unit: J, description: "cumulative"}
+  /series/damping_work: {dtype: float64, shape: [T], unit: J, description: "cumulative"}
+  /series/energy_balance_error: {dtype: float64, shape: [T], unit: J}
+  /series/unbalanced_force_ratio: {dtype: float64, shape: [T], unit: "1"}
+  /series/inertial_number: {dtype: float64, shape: [T], unit: "1"}
+  /series/sliding_fraction: {dtype: float64, shape: [T], unit: "1"}
+  /journal/step: {dtype: int64, shape: [E], unit: ""}
+  /journal/strain: {dtype: float64, shape: [E], unit: "1", description: "eps11 at the event"}
+  /journal/kind: {dtype: uint8, shape: [E], unit: "", description: "0 created, 1 broken, 2 became strong, 3 became weak"}
+  /journal/particle_id: {dtype: int64, shape: [E, 2], unit: ""}
+  /journal/sub_sphere: {dtype: int32, shape: [E, 2], unit: ""}
+  /journal/normal_force: {dtype: float64, shape: [E], unit: N}
+  /journal/mean_normal_force: {dtype: float64, shape: [E], unit: N, description: "strong threshold at the event"}
+  /journal/contact_count: {dtype: int32, shape: [E, 2], unit: "", description: "contacts of each particle just after the event"}
+  /journal/initial/particle_id: {dtype: int64, shape: [I, 2], unit: ""}
+  /journal/initial/sub_sphere: {dtype: int32, shape: [I, 2], unit: ""}
+  /journal/initial/normal_force: {dtype: float64, shape: [I], unit: N}
+  /journal/initial/strong: {dtype: uint8, shape: [I], unit: ""}
+  /snapshots/*/edges: {dtype: float64, shape: [3, 3], unit: m, description: "box edges as rows"}
+  /snapshots/*/velocity_gradient: {dtype: float64, shape: [3, 3], unit: s-1}
+  /snapshots/*/id: {dtype: int64, shape: [P*], unit: ""}
+  /snapshots/*/radius: {dtype: float64, shape: [P*], unit: m}
+  /snapshots/*/position: {dtype: float64, shape: [P*, 3], unit: m}
+  /snapshots/*/orientation: {dtype: float64, shape: [P*, 4], unit: "1"}
+  /snapshots/*/velocity: {dtype: float64, shape: [P*, 3], unit: m s-1, description: "fluctuation about L x"}
+  /snapshots/*/angular_velocity: {dtype: float64, shape: [P*, 3], unit: rad s-1}
+  /snapshots/*/contact_particle_id: {dtype: int64, shape: [Q*, 2], unit: ""}
+  /snapshots/*/contact_sub_sphere: {dtype: int32, shape: [Q*, 2], unit: ""}
+  /snapshots/*/contact_image: {dtype: int32, shape: [Q*, 3], unit: ""}
+  /snapshots/*/contact_normal: {dtype: float64, shape: [Q*, 3], unit: "1", description: "unit normal, first to second"}
+  /snapshots/*/contact_point: {dtype: float64, shape: [Q*, 3], unit: m}
+  /snapshots/*/contact_normal_force: {dtype: float64, shape: [Q*], unit: N}
+  /snapshots/*/contact_tangential_force: {dtype: float64, shape: [Q*, 3], unit: N}
+  /snapshots/*/contact_tangential_displacement: {dtype: float64, shape: [Q*, 3], unit: m}
+  /snapshots/*/contact_sliding: {dtype: uint8, shape: [Q*], unit: ""}
