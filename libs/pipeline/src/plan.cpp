@@ -1,0 +1,238 @@
+// Programs, parameter checks and sweep expansion (see plan.hpp).
+#include "graintrace/pipeline/plan.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <set>
+
+#include "graintrace/core/error.hpp"
+#include "graintrace/core/params.hpp"
+#include "graintrace/pipeline/diagnostics.hpp"
+#include "graintrace/pipeline/process.hpp"
+
+namespace graintrace::pipeline {
+
+std::vector<std::string> PlannedStage::argv(const std::string& fingerprint) const {
+  std::vector<std::string> args{program.string()};
+  for (const auto& input : inputs) args.insert(args.end(), {"-i", input.path.string()});
+  for (const auto& output : outputs) args.insert(args.end(), {"-o", output.string()});
+  args.insert(args.end(), {"--params", params_file().string(), "--log-file", log_file().string(), "--fingerprint",
+                           fingerprint});
+  return args;
+}
+
+namespace {
+
+/// One swept parameter's value in one branch.
+struct SweepValue {
+  std::string key;   ///< parameter name
+  std::string text;  ///< value as written, for names
+  YAML::Node node;   ///< value node, for params and messages
+  bool operator==(const SweepValue& other) const { return key == other.key && text == other.text; }
+};
+/// A branch: for each swept manifest stage (index in Manifest::stages), the values it took.
+using Binding = std::map<std::size_t, std::vector<SweepValue>>;
+
+/// A program and the parameters it declares.
+struct Program {
+  std::filesystem::path path;  ///< resolved executable
+  ParamTable table;            ///< from `--describe-params`
+};
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+std::string value_text(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+/// Keeps folder names portable: anything but letters, digits and ._=,+- becomes '_'.
+std::string folder_safe(std::string text) {
+  for (auto& c : text)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && std::string("._=,+-").find(c) == std::string::npos) c = '_';
+  return text;
+}
+
+std::optional<Program> describe(const StageDef& stage, const Manifest& manifest, const std::filesystem::path& program_dir,
+                                 std::map<std::string, Program>& known, Diagnostics& diag) {
+  const std::string key_path = "stages." + stage.name + ".program";
+  const auto path = find_program(stage.program, std::filesystem::path(manifest.source).parent_path(), program_dir);
+  if (!path) {
+    diag.add(manifest.source, stage.program_node, key_path,
+             "program '" + stage.program + "' not found" +
+                 (stage.program.find('/') != std::string::npos ? " or not executable"
+                                                               : " (looked in " + program_dir.string() + " and on PATH)"));
+    return std::nullopt;
+  }
+  const std::string program_path = path->string();
+  if (const auto found = known.find(program_path); found != known.end()) return found->second;
+  const auto described = run_capture({program_path, "--describe-params"});
+  if (described.exit_code != 0) {
+    diag.add(manifest.source, stage.program_node, key_path,
+             "'" + program_path + " --describe-params' failed with exit code " + std::to_string(described.exit_code) +
+                 " (is it a graintrace program?)");
+    return std::nullopt;
+  }
+  try {
+    Program program{*path, ParamTable::from_describe_yaml(described.output, path->string() + " --describe-params")};
+    known.emplace(path->string(), program);
+    return program;
+  } catch (const Error& e) {
+    diag.add(manifest.source, stage.program_node, key_path, e.what());
+    return std::nullopt;
+  }
+}
+
+/// Checks one parameter value against the program's declaration.
+void check_param(const Manifest& manifest, const Program& program, const std::string& key_path,
+                 const YAML::Node& key, const YAML::Node& value, Diagnostics& diag) {
+  const ParamSpec* spec = program.table.find(key.Scalar());
+  if (spec == nullptr) {
+    std::vector<std::string> names;
+    for (const auto& s : program.table.specs()) names.push_back(s.name);
+    diag.add(manifest.source, key, key_path + "." + key.Scalar(),
+             "unknown parameter of " + program.path.filename().string() + " (its parameters: " + join(names) + ")");
+    return;
+  }
+  try {
+    [[maybe_unused]] const auto converted = convert_param(*spec, value, yaml_where(manifest.source, value) + ": " + key_path);
+  } catch (const Error& e) {
+    diag.add(e.what());
+  }
+}
+
+void check_params(const Manifest& manifest, const StageDef& stage, const Program& program, Diagnostics& diag) {
+  const std::string path = "stages." + stage.name;
+  if (stage.params.IsMap())
+    for (const auto& item : stage.params) check_param(manifest, program, path + ".params", item.first, item.second, diag);
+  if (stage.sweep.IsMap())
+    for (const auto& item : stage.sweep)
+      for (const auto& value : item.second) check_param(manifest, program, path + ".sweep", item.first, value, diag);
+}
+
+/// Every combination of a stage's swept values (one empty combination when it sweeps nothing).
+std::vector<std::vector<SweepValue>> combinations(const StageDef& stage) {
+  std::vector<std::vector<SweepValue>> combos{{}};
+  if (!stage.sweep.IsMap()) return combos;
+  for (const auto& item : stage.sweep) {
+    std::vector<std::vector<SweepValue>> next;
+    for (const auto& combo : combos)
+      for (const auto& value : item.second) {
+        next.push_back(combo);
+        next.back().push_back({item.first.Scalar(), value_text(value), value});
+      }
+    combos = std::move(next);
+  }
+  return combos;
+}
+
+bool compatible(const Binding& a, const Binding& b) {
+  for (const auto& [stage, values] : a)
+    if (const auto found = b.find(stage); found != b.end() && found->second != values) return false;
+  return true;
+}
+
+/// "friction=0.1,seed=2"; a key swept by several stages is written "stage.key".
+std::string branch_label(const Binding& binding, const Manifest& manifest, const std::set<std::string>& shared_keys) {
+  std::string label;
+  for (const auto& [stage, values] : binding)
+    for (const auto& value : values) {
+      if (!label.empty()) label += ",";
+      if (shared_keys.count(value.key)) label += manifest.stages[stage].name + ".";
+      label += value.key + "=" + value.text;
+    }
+  return label;
+}
+
+}  // namespace
+
+Plan make_plan(const Manifest& manifest, const std::filesystem::path& run_dir, const std::filesystem::path& program_dir) {
+  Diagnostics diag;
+  std::map<std::string, Program> known;
+  std::vector<std::optional<Program>> programs;
+  for (const auto& stage : manifest.stages) {
+    programs.push_back(describe(stage, manifest, program_dir, known, diag));
+    if (programs.back()) check_params(manifest, stage, *programs.back(), diag);
+  }
+  diag.throw_if_any();
+
+  std::set<std::string> swept_once, shared_keys;
+  for (const auto& stage : manifest.stages)
+    if (stage.sweep.IsMap())
+      for (const auto& item : stage.sweep)
+        if (!swept_once.insert(item.first.Scalar()).second) shared_keys.insert(item.first.Scalar());
+
+  Plan plan{manifest.pipeline, run_dir, {}};
+  std::vector<Binding> bindings;                             // per planned stage
+  std::vector<std::vector<std::size_t>> branches(manifest.stages.size());  // manifest stage -> planned stages
+  std::set<std::string> names;
+  for (std::size_t d = 0; d < manifest.stages.size(); ++d) {
+    const StageDef& stage = manifest.stages[d];
+    // Join the producers' branches that agree on every sweep they share.
+    struct Partial {
+      Binding binding;                             ///< sweeps chosen so far
+      std::map<std::size_t, std::size_t> chosen;   ///< manifest producer -> planned stage
+    };
+    std::vector<Partial> partials{{}};
+    std::set<std::size_t> joined;
+    for (const auto& ref : stage.inputs) {
+      if (ref.stage.empty()) continue;
+      const std::size_t producer = *manifest.index_of(ref.stage);
+      if (!joined.insert(producer).second) continue;
+      std::vector<Partial> next;
+      for (const auto& partial : partials)
+        for (const auto branch : branches[producer])
+          if (compatible(partial.binding, bindings[branch])) {
+            next.push_back(partial);
+            next.back().binding.insert(bindings[branch].begin(), bindings[branch].end());
+            next.back().chosen[producer] = branch;
+          }
+      partials = std::move(next);
+    }
+    for (const auto& partial : partials) {
+      for (const auto& combo : combinations(stage)) {
+        Binding binding = partial.binding;
+        if (!combo.empty()) binding[d] = combo;
+        const std::string label = branch_label(binding, manifest, shared_keys);
+        PlannedStage planned;
+        planned.stage = stage.name;
+        planned.name = label.empty() ? stage.name : stage.name + "[" + label + "]";
+        planned.folder = run_dir / (label.empty() ? stage.name : stage.name + "@" + folder_safe(label));
+        planned.program = programs[d]->path;
+        YAML::Node given(YAML::NodeType::Map);
+        if (stage.params.IsMap())
+          for (const auto& item : stage.params) given[item.first.Scalar()] = item.second;
+        for (const auto& value : combo) given[value.key] = value.node;
+        planned.params_yaml = Params::resolve(programs[d]->table, given, manifest.source).canonical_yaml();
+        for (const auto& ref : stage.inputs) {
+          if (ref.stage.empty()) {
+            planned.inputs.push_back({ref.file, ref.file.string(), std::nullopt});
+            continue;
+          }
+          const std::size_t producer = partial.chosen.at(*manifest.index_of(ref.stage));
+          planned.inputs.push_back({plan.stages[producer].folder / ref.output, ref.output, producer});
+          if (std::find(planned.upstream.begin(), planned.upstream.end(), producer) == planned.upstream.end())
+            planned.upstream.push_back(producer);
+        }
+        for (const auto& output : stage.outputs) planned.outputs.push_back(planned.folder / output);
+        if (!names.insert(planned.name).second)
+          diag.add(manifest.source, stage.sweep, "stages." + stage.name + ".sweep",
+                   "branch " + planned.name + " appears twice (a value is listed twice?)");
+        branches[d].push_back(plan.stages.size());
+        bindings.push_back(std::move(binding));
+        plan.stages.push_back(std::move(planned));
+      }
+    }
+  }
+  diag.throw_if_any();
+  return plan;
+}
+
+}  // namespace graintrace::pipeline

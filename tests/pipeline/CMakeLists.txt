@@ -1,0 +1,11 @@
+# End-to-end tests of gt-run: the real driver runs gt-fake-stage (a tiny stage program built
+# for these tests only, into the same bin/) on throw-away manifests in temporary folders.
+add_executable(gt-fake-stage fake_stage.cpp)
+target_link_libraries(gt-fake-stage PRIVATE graintrace::io graintrace_warnings)
+
+add_executable(graintrace_pipeline_tests manifest_errors_test.cpp run_test.cpp driver_harness.cpp)
+target_link_libraries(graintrace_pipeline_tests PRIVATE graintrace::pipeline GTest::gtest_main graintrace_warnings)
+target_compile_definitions(graintrace_pipeline_tests PRIVATE GT_BIN_DIR="$<TARGET_FILE_DIR:gt-run>")
+add_dependencies(graintrace_pipeline_tests gt-run gt-fake-stage)
+gtest_discover_tests(graintrace_pipeline_tests TEST_PREFIX "pipeline." DISCOVERY_TIMEOUT 30
+                     PROPERTIES TIMEOUT 60)
