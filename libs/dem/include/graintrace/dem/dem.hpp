@@ -1,0 +1,8 @@
+// Convenience header for graintrace::dem: System, Simulation, servos, diagnostics, events.
+#pragma once
+#include <graintrace/dem/diagnostics.hpp>
+#include <graintrace/dem/events.hpp>
+#include <graintrace/dem/packing.hpp>
+#include <graintrace/dem/servo.hpp>
+#include <graintrace/dem/simulation.hpp>
+#include <graintrace/dem/system.hpp>

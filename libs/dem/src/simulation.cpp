@@ -1,0 +1,492 @@
+// The simulation kernel (see simulation.hpp): velocity Verlet in the deforming periodic cell,
+// the force loop templated on the contact model and on whether events are recorded, the
+// deterministic gather, energy bookkeeping and blow-up detection. The neighbour search lives
+// in neighbour.cpp.
+#include <graintrace/contact/registry.hpp>
+#include <graintrace/core/error.hpp>
+#include <graintrace/dem/diagnostics.hpp>
+#include <graintrace/dem/simulation.hpp>
+#include "simulation_detail.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+namespace graintrace::dem {
+
+using contact::ContactHistory;
+using contact::ContactOutput;
+
+Simulation::Simulation(System& system, SimulationOptions options) : sys_(system), options_(options) {
+  model_index_ = contact::find_model(sys_.model);
+  if (!sys_.shapes.spheres_only()) {
+    throw bad_input("simulation: the shape table holds non-sphere shapes; the kernel simulates spheres only so far");
+  }
+  const Particles& p = sys_.particles;
+  const std::size_t n = p.size();
+  if (n == 0) throw bad_input("simulation: the system has no particles");
+  if (p.species.size() != n || p.radius.size() != n || p.mass.size() != n || p.inertia.size() != n ||
+      p.position.size() != n || p.velocity.size() != n || p.angular_velocity.size() != n ||
+      p.orientation.size() != n || p.force.size() != n || p.torque.size() != n) {
+    throw bad_input("simulation: particle arrays have different lengths (id has " + std::to_string(n) + ")");
+  }
+  for (std::size_t b = 0; b < n; ++b) {
+    if (!(p.radius[b] > 0.0) || !(p.mass[b] > 0.0) || !(p.inertia[b] > 0.0)) {
+      throw bad_input("simulation: particle id " + std::to_string(p.id[b]) +
+                      " has a non-positive radius, mass or inertia");
+    }
+  }
+  threads_ = options_.threads > 0 ? options_.threads : omp_get_max_threads();
+  update_caches();
+  double mean_radius = 0.0;
+  for (double r : p.radius) mean_radius += r;
+  mean_radius /= static_cast<double>(n);
+  skin_ = options_.skin * mean_radius;
+  if (!(skin_ > 0.0)) throw bad_input("simulation: skin must be positive");
+  if (options_.time_step > 0.0) {
+    set_time_step(options_.time_step, options_.force_time_step);
+  } else {
+    dt_ = options_.safety_factor * critical_time_step();
+  }
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::update_caches() {
+  const Particles& p = sys_.particles;
+  const std::size_t n = p.size();
+  inverse_mass_.resize(n);
+  inverse_inertia_.resize(n);
+  max_radius_ = 0.0;
+  min_radius_ = std::numeric_limits<double>::infinity();
+  min_mass_ = std::numeric_limits<double>::infinity();
+  for (std::size_t b = 0; b < n; ++b) {
+    inverse_mass_[b] = 1.0 / p.mass[b];
+    inverse_inertia_[b] = 1.0 / p.inertia[b];
+    max_radius_ = std::max(max_radius_, p.radius[b]);
+    min_radius_ = std::min(min_radius_, p.radius[b]);
+    min_mass_ = std::min(min_mass_, p.mass[b]);
+  }
+}
+
+double Simulation::critical_time_step() const {
+  double max_overlap = 0.0;
+  for (const ContactHistory& h : sys_.contacts.history) max_overlap = std::max(max_overlap, h.overlap);
+  return contact::dispatch_model(model_index_, [&]<class Model>(Model) {
+    return Model::critical_time_step(Model::prepare(sys_.contact_params), sys_.contact_params, min_radius_, min_mass_,
+                                     max_overlap);
+  });
+}
+
+void Simulation::set_time_step(double dt, bool force) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw bad_input("simulation: time step must be positive and finite");
+  const double critical = critical_time_step();
+  if (dt > critical && !force) {
+    std::ostringstream msg;
+    msg << "simulation: time step " << dt << " s exceeds the stable limit " << critical << " s of model '"
+        << sys_.model << "' (pass force to override)";
+    throw bad_input(msg.str());
+  }
+  dt_ = dt;
+}
+
+Mat3 Simulation::contact_stress() const { return contact_sum_ / sys_.cell.volume(); }
+Mat3 Simulation::kinetic_stress() const { return kinetic_sum_ / sys_.cell.volume(); }
+
+void Simulation::ensure_started() {
+  if (started_) return;
+  build_neighbours();
+  const bool events = observer_ != nullptr;
+  contact::dispatch_model(model_index_, [&]<class Model>(Model) {
+    if (events) {
+      compute_forces<Model, true>(0.0);
+    } else {
+      compute_forces<Model, false>(0.0);
+    }
+  });
+  gather_kick(0.0);
+  if (!sys_.energy.started) {
+    const contact::ElasticEnergy e = elastic_energy(sys_);
+    sys_.energy.initial_energy = kinetic_energy_ + e.normal + e.tangential;
+    sys_.energy.started = true;
+  }
+  if (events && !events_.empty()) {
+    observer_->on_events(events_, options_.strong_force_ratio * mean_normal_force_);
+  }
+  started_ = true;
+}
+
+void Simulation::refresh() {
+  started_ = false;
+  update_caches();
+  ensure_started();
+}
+
+void Simulation::rebuild() {
+  started_ = false;
+  ensure_started();
+}
+
+void Simulation::step(std::int64_t count) {
+  ensure_started();
+  const bool events = observer_ != nullptr;
+  contact::dispatch_model(model_index_, [&]<class Model>(Model) {
+    if (events) {
+      run<Model, true>(count);
+    } else {
+      run<Model, false>(count);
+    }
+  });
+}
+
+template <class Model, bool Events>
+void Simulation::run(std::int64_t count) {
+  for (std::int64_t k = 0; k < count; ++k) {
+    double t0 = omp_get_wtime();
+    if (controller_ != nullptr) {
+      const ControlInput input{sys_.cell, stress(), bulk_stiffness(), sys_.time, sys_.step, dt_};
+      sys_.cell.set_velocity_gradient(controller_->velocity_gradient(input));
+    }
+    const Mat3 l = sys_.cell.velocity_gradient();
+    const double power_before = -(l * contact_sum_).trace();
+    kick_drift(dt_);
+    double t1 = omp_get_wtime();
+    timing_.integrate += t1 - t0;
+    if (needs_rebuild()) {
+      build_neighbours();
+      t0 = omp_get_wtime();
+      timing_.neighbour += t0 - t1;
+      t1 = t0;
+    }
+    compute_forces<Model, Events>(dt_);
+    t0 = omp_get_wtime();
+    timing_.force += t0 - t1;
+    gather_kick(0.5 * dt_);
+    t1 = omp_get_wtime();
+    timing_.gather += t1 - t0;
+
+    const double power_after = -(l * contact_sum_).trace();
+    EnergyLedger& e = sys_.energy;
+    e.boundary_work += 0.5 * dt_ * (power_before + power_after);
+    e.friction_work += step_friction_work_;
+    e.damping_work += step_damping_work_;
+    e.local_damping_work += step_local_damping_work_;
+    ++sys_.step;
+    sys_.time += dt_;
+    check_health(options_.check_interval > 0 && sys_.step % options_.check_interval == 0);
+    if constexpr (Events) {
+      if (!events_.empty()) observer_->on_events(events_, options_.strong_force_ratio * mean_normal_force_);
+    }
+  }
+}
+
+void Simulation::kick_drift(double dt) {
+  Particles& p = sys_.particles;
+  const std::size_t n = p.size();
+  const double half = 0.5 * dt;
+  const Mat3 l = sys_.cell.velocity_gradient();
+  sys_.cell.advance(dt);
+  const Mat3 deformation = sys_.cell.lattice() * build_inverse_lattice_;
+  const double alpha = options_.local_damping;
+  const std::size_t chunks = (n + detail::k_body_chunk - 1) / detail::k_body_chunk;
+  body_chunks_.resize(chunks);
+
+  Vec3* x = p.position.data();
+  Vec3* v = p.velocity.data();
+  Vec3* w = p.angular_velocity.data();
+  Quat* q = p.orientation.data();
+  const Vec3* f = p.force.data();
+  const Vec3* t = p.torque.data();
+  const Vec3* x0 = build_position_.data();
+  const double* im = inverse_mass_.data();
+  const double* ii = inverse_inertia_.data();
+
+#pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    detail::BodyChunk& acc = body_chunks_[c];
+    acc.local_work = 0.0;
+    acc.max_drift2 = 0.0;
+    const std::size_t end = std::min(n, (c + 1) * detail::k_body_chunk);
+    for (std::size_t b = c * detail::k_body_chunk; b < end; ++b) {
+      Vec3 fb = f[b];
+      Vec3 tb = t[b];
+      if (alpha > 0.0) {
+        acc.local_work += detail::local_damping(fb, v[b], alpha, half);
+        acc.local_work += detail::local_damping(tb, w[b], alpha, half);
+      }
+      v[b] += (half * im[b]) * fb;
+      w[b] += (half * ii[b]) * tb;
+      x[b] += dt * (v[b] + l * x[b]);
+      // dq/dt = (1/2) (0, w) q, first order, renormalised.
+      const Quat& qb = q[b];
+      const Vec3 wb = w[b];
+      Quat dq(-wb.dot(qb.vec()), qb.w() * wb.x() + wb.y() * qb.z() - wb.z() * qb.y(),
+              qb.w() * wb.y() + wb.z() * qb.x() - wb.x() * qb.z(), qb.w() * wb.z() + wb.x() * qb.y() - wb.y() * qb.x());
+      q[b].coeffs() += half * dq.coeffs();
+      // Renormalise by one Newton step for 1/|q| (the drift per step is O((w dt)^2)).
+      q[b].coeffs() *= 0.5 * (3.0 - q[b].coeffs().squaredNorm());
+      const double d2 = (x[b] - deformation * x0[b]).squaredNorm();
+      acc.max_drift2 = std::max(acc.max_drift2, d2);
+    }
+  }
+  double work = 0.0;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    work += body_chunks_[c].local_work;
+    max_drift2_ = std::max(max_drift2_, body_chunks_[c].max_drift2);
+  }
+  step_local_damping_work_ = work;
+}
+
+bool Simulation::needs_rebuild() const {
+  const Mat3 deformation = sys_.cell.lattice() * build_inverse_lattice_;
+  const double strain = (deformation - Mat3::Identity()).norm();  // Frobenius >= spectral norm
+  return 2.0 * std::sqrt(max_drift2_) + strain * (2.0 * max_radius_ + skin_) >= skin_;
+}
+
+template <class Model, bool Events>
+void Simulation::compute_forces(double increment_dt) {
+  const typename Model::Constants constants = Model::prepare(sys_.contact_params);
+  ContactStore& s = sys_.contacts;
+  const Particles& p = sys_.particles;
+  const std::size_t np = s.size();
+  const std::size_t chunks = std::max<std::size_t>(1, (np + detail::k_pair_chunk - 1) / detail::k_pair_chunk);
+  pair_chunks_.resize(chunks);
+
+  std::array<Vec3, 27> offsets;
+  for (std::uint8_t k = 0; k < 27; ++k) offsets[k] = sys_.cell.image_offset(image_shift(k));
+  const Mat3 l = sys_.cell.velocity_gradient();
+  const double strong_threshold = options_.strong_force_ratio * mean_normal_force_;
+  const std::int64_t event_step = sys_.step + (increment_dt > 0.0 ? 1 : 0);
+  const double event_time = sys_.time + increment_dt;
+
+  const std::int32_t* first = s.first.data();
+  const std::int32_t* second = s.second.data();
+  const std::uint8_t* image = s.image.data();
+  ContactHistory* history = s.history.data();
+  Vec3* force = s.force.data();
+  Vec3* torque_first = s.torque_first.data();
+  Vec3* torque_second = s.torque_second.data();
+  double* normal_force = s.normal_force.data();
+  std::uint8_t* flags = s.flags.data();
+  const Vec3* x = p.position.data();
+  const Vec3* v = p.velocity.data();
+  const Vec3* w = p.angular_velocity.data();
+  const double* radius = p.radius.data();
+  const double* mass = p.mass.data();
+  const std::int64_t* ids = p.id.data();
+
+#pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    detail::PairChunk& acc = pair_chunks_[c];
+    acc.reset();
+    const std::size_t end = std::min(np, (c + 1) * detail::k_pair_chunk);
+    for (std::size_t pr = c * detail::k_pair_chunk; pr < end; ++pr) {
+      const std::int32_t i = first[pr];
+      const std::int32_t j = second[pr];
+      const Vec3 branch = x[j] + offsets[image[pr]] - x[i];
+      const double contact_distance = radius[i] + radius[j];
+      const double d2 = branch.squaredNorm();
+      ContactHistory& h = history[pr];
+      if (d2 >= contact_distance * contact_distance) {
+        if (flags[pr] != 0) {
+          if constexpr (Events) {
+            if (flags[pr] & k_touching) {
+              acc.events.push_back({ContactEventKind::broken, event_step, event_time, ids[i], ids[j], normal_force[pr],
+                                    h.normal});
+            }
+          }
+          force[pr].setZero();
+          torque_first[pr].setZero();
+          torque_second[pr].setZero();
+          flags[pr] = 0;
+        }
+        if (h.overlap != 0.0) h.overlap = 0.0;
+        continue;
+      }
+      const Vec3 centre_velocity = v[j] - v[i] + l * branch;
+      const contact::ContactKinematics kin = contact::make_kinematics(
+          branch, centre_velocity, w[i], w[j], radius[i], radius[j], mass[i], mass[j], increment_dt);
+      const ContactOutput out = Model::evaluate(constants, kin, h);
+      const Vec3 n_cross_f = kin.normal.cross(out.force);
+      force[pr] = out.force;
+      torque_first[pr] = -(radius[i] - 0.5 * kin.overlap) * n_cross_f;
+      torque_second[pr] = -(radius[j] - 0.5 * kin.overlap) * n_cross_f;
+      normal_force[pr] = out.normal_force;
+      acc.contact_sum.noalias() += branch * out.force.transpose();
+      acc.friction_work += out.friction_work;
+      acc.damping_work += out.damping_work;
+      acc.normal_force_sum += out.normal_force;
+      acc.stiffness_sum += out.normal_stiffness * d2;
+      acc.touching += 1;
+      const double ratio = kin.overlap / std::min(radius[i], radius[j]);
+      if (!std::isnan(acc.max_ratio) && (std::isnan(ratio) || ratio > acc.max_ratio)) {
+        acc.max_ratio = ratio;
+        acc.max_pair = static_cast<std::int64_t>(pr);
+      }
+      std::uint8_t new_flags = k_touching | (out.sliding ? k_sliding : 0);
+      if constexpr (Events) {
+        const bool strong = out.normal_force > strong_threshold;
+        if (strong) new_flags |= k_strong;
+        if (!(flags[pr] & k_touching)) {
+          acc.events.push_back(
+              {ContactEventKind::created, event_step, event_time, ids[i], ids[j], out.normal_force, kin.normal});
+        } else if (strong != ((flags[pr] & k_strong) != 0)) {
+          acc.events.push_back({strong ? ContactEventKind::became_strong : ContactEventKind::became_weak, event_step,
+                                event_time, ids[i], ids[j], out.normal_force, kin.normal});
+        }
+      }
+      flags[pr] = new_flags;
+    }
+  }
+
+  contact_sum_.setZero();
+  step_friction_work_ = 0.0;
+  step_damping_work_ = 0.0;
+  max_overlap_ratio_ = 0.0;
+  max_overlap_pair_ = -1;
+  double normal_sum = 0.0;
+  stiffness_sum_ = 0.0;
+  std::int64_t touching = 0;
+  if constexpr (Events) events_.clear();
+  for (std::size_t c = 0; c < chunks; ++c) {
+    const detail::PairChunk& acc = pair_chunks_[c];
+    contact_sum_ += acc.contact_sum;
+    step_friction_work_ += acc.friction_work;
+    step_damping_work_ += acc.damping_work;
+    normal_sum += acc.normal_force_sum;
+    stiffness_sum_ += acc.stiffness_sum;
+    touching += acc.touching;
+    if (!std::isnan(max_overlap_ratio_) && (std::isnan(acc.max_ratio) || acc.max_ratio > max_overlap_ratio_)) {
+      max_overlap_ratio_ = acc.max_ratio;
+      max_overlap_pair_ = acc.max_pair;
+    }
+    if constexpr (Events) events_.insert(events_.end(), acc.events.begin(), acc.events.end());
+  }
+  mean_normal_force_ = touching > 0 ? normal_sum / static_cast<double>(touching) : 0.0;
+}
+
+void Simulation::gather_kick(double half_dt) {
+  Particles& p = sys_.particles;
+  const ContactStore& s = sys_.contacts;
+  const std::size_t n = p.size();
+  const std::size_t chunks = (n + detail::k_body_chunk - 1) / detail::k_body_chunk;
+  body_chunks_.resize(chunks);
+  const double alpha = options_.local_damping;
+
+  Vec3* v = p.velocity.data();
+  Vec3* w = p.angular_velocity.data();
+  Vec3* f = p.force.data();
+  Vec3* t = p.torque.data();
+  const double* mass = p.mass.data();
+  const double* inertia = p.inertia.data();
+  const double* im = inverse_mass_.data();
+  const double* ii = inverse_inertia_.data();
+  const std::int32_t* first_begin = s.first_begin.data();
+  const std::int32_t* second_begin = s.second_begin.data();
+  const std::int32_t* second_pairs = s.second_pairs.data();
+  const Vec3* force = s.force.data();
+  const Vec3* torque_first = s.torque_first.data();
+  const Vec3* torque_second = s.torque_second.data();
+
+#pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    detail::BodyChunk& acc = body_chunks_[c];
+    acc.kinetic_sum.setZero();
+    acc.kinetic_energy = 0.0;
+    double local_work = 0.0;
+    const std::size_t end = std::min(n, (c + 1) * detail::k_body_chunk);
+    for (std::size_t b = c * detail::k_body_chunk; b < end; ++b) {
+      Vec3 fb = Vec3::Zero();
+      Vec3 tb = Vec3::Zero();
+      for (std::int32_t k = first_begin[b]; k < first_begin[b + 1]; ++k) {
+        fb -= force[k];
+        tb += torque_first[k];
+      }
+      for (std::int32_t k = second_begin[b]; k < second_begin[b + 1]; ++k) {
+        const std::int32_t pr = second_pairs[k];
+        fb += force[pr];
+        tb += torque_second[pr];
+      }
+      f[b] = fb;
+      t[b] = tb;
+      if (half_dt > 0.0) {
+        if (alpha > 0.0) {
+          local_work += detail::local_damping(fb, v[b], alpha, half_dt);
+          local_work += detail::local_damping(tb, w[b], alpha, half_dt);
+        }
+        v[b] += (half_dt * im[b]) * fb;
+        w[b] += (half_dt * ii[b]) * tb;
+      }
+      const Vec3 vb = v[b];
+      acc.kinetic_sum.noalias() += mass[b] * (vb * vb.transpose());
+      acc.kinetic_energy += 0.5 * (mass[b] * vb.squaredNorm() + inertia[b] * w[b].squaredNorm());
+    }
+    acc.local_work = local_work;
+  }
+  kinetic_sum_.setZero();
+  kinetic_energy_ = 0.0;
+  double work = 0.0;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    kinetic_sum_ += body_chunks_[c].kinetic_sum;
+    kinetic_energy_ += body_chunks_[c].kinetic_energy;
+    work += body_chunks_[c].local_work;
+  }
+  step_local_damping_work_ += work;
+}
+
+void Simulation::check_health(bool full_scan) {
+  const Particles& p = sys_.particles;
+  const ContactStore& s = sys_.contacts;
+  if (!(max_overlap_ratio_ <= options_.max_overlap_ratio)) {
+    std::ostringstream msg;
+    msg << "step " << sys_.step << ": ";
+    if (max_overlap_pair_ >= 0) {
+      const auto pr = static_cast<std::size_t>(max_overlap_pair_);
+      msg << "particles id " << p.id[static_cast<std::size_t>(s.first[pr])] << " and id "
+          << p.id[static_cast<std::size_t>(s.second[pr])] << " overlap by " << max_overlap_ratio_
+          << " of the smaller radius (limit " << options_.max_overlap_ratio
+          << "); the time step or loading rate is too large";
+    } else {
+      msg << "non-finite contact overlap";
+    }
+    throw numerical_failure(msg.str());
+  }
+  const bool finite = std::isfinite(kinetic_energy_);
+  if (!finite || full_scan) {
+    for (std::size_t b = 0; b < p.size(); ++b) {
+      if (!p.position[b].allFinite() || !p.velocity[b].allFinite() || !p.angular_velocity[b].allFinite() ||
+          !p.force[b].allFinite()) {
+        throw numerical_failure("step " + std::to_string(sys_.step) + ": particle id " + std::to_string(p.id[b]) +
+                                " has a non-finite position, velocity or force");
+      }
+    }
+    if (!finite) throw numerical_failure("step " + std::to_string(sys_.step) + ": non-finite kinetic energy");
+  }
+  if (full_scan) {
+    const EnergyLedger& e = sys_.energy;
+    const double reference = e.initial_energy + std::max(e.boundary_work, 0.0);
+    if (kinetic_energy_ > options_.runaway_energy_factor * reference && kinetic_energy_ > 0.0) {
+      std::size_t worst = 0;
+      double worst_energy = -1.0;
+      for (std::size_t b = 0; b < p.size(); ++b) {
+        const double eb = p.mass[b] * p.velocity[b].squaredNorm() + p.inertia[b] * p.angular_velocity[b].squaredNorm();
+        if (eb > worst_energy) {
+          worst_energy = eb;
+          worst = b;
+        }
+      }
+      std::ostringstream msg;
+      msg << "step " << sys_.step << ": runaway kinetic energy " << kinetic_energy_ << " J exceeds "
+          << options_.runaway_energy_factor << " x (initial energy + boundary work) = "
+          << options_.runaway_energy_factor * reference << " J; fastest particle id " << p.id[worst];
+      throw numerical_failure(msg.str());
+    }
+  }
+}
+
+}  // namespace graintrace::dem

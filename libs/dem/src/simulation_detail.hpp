@@ -1,0 +1,62 @@
+// Internals of the kernel shared by simulation.cpp and neighbour.cpp: the fixed chunk sizes
+// that make every reduction independent of the thread count, the per-chunk partial sums and
+// Cundall's local damping.
+#pragma once
+#include <graintrace/dem/events.hpp>
+#include <graintrace/geom/vector.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace graintrace::dem::detail {
+
+inline constexpr std::size_t k_pair_chunk = 1024;  ///< pairs per reduction chunk
+inline constexpr std::size_t k_body_chunk = 512;   ///< bodies per reduction chunk
+
+/// Partial sums of the force loop over one chunk of pairs.
+struct PairChunk {
+  geom::Mat3 contact_sum;          ///< sum l (x) f, N m
+  double friction_work;            ///< J
+  double damping_work;             ///< J
+  double normal_force_sum;         ///< N
+  double stiffness_sum;            ///< sum k_n |l|^2, N m
+  std::int64_t touching;           ///< touching pairs
+  double max_ratio;                ///< largest overlap / smaller radius
+  std::int64_t max_pair;           ///< the pair holding it
+  std::vector<ContactEvent> events;///< events of this chunk, in pair order
+  void reset() {
+    contact_sum.setZero();
+    friction_work = 0.0;
+    damping_work = 0.0;
+    normal_force_sum = 0.0;
+    stiffness_sum = 0.0;
+    touching = 0;
+    max_ratio = 0.0;
+    max_pair = -1;
+    events.clear();
+  }
+};
+
+/// Partial sums of a body loop over one chunk of bodies.
+struct BodyChunk {
+  geom::Mat3 kinetic_sum;   ///< sum m v' (x) v', J
+  double kinetic_energy;    ///< J
+  double local_work;        ///< local damping dissipation, J
+  double max_drift2;        ///< largest squared non-affine displacement since the build, m^2
+};
+
+/// Cundall local damping: f_k -= alpha |f_k| sign(v_k); returns the work it dissipates over
+/// a (half) kick of duration h, alpha sum_k |f_k| |v_k| h, J.
+inline double local_damping(geom::Vec3& f, const geom::Vec3& v, double alpha, double h) {
+  double work = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double damp = alpha * std::abs(f[k]);
+    work += damp * std::abs(v[k]) * h;
+    f[k] -= v[k] > 0.0 ? damp : (v[k] < 0.0 ? -damp : 0.0);
+  }
+  return work;
+}
+
+}  // namespace graintrace::dem::detail

@@ -1,0 +1,81 @@
+// Determinism: the same small random packing (1100 spheres, several reduction chunks, neighbour
+// rebuilds and spatial reorders, servo-driven compression through jamming) stepped on 1 and on
+// 2 OpenMP threads gives bit-identical positions, velocities, spins, contact history, energy
+// ledger and event journal. Source: DESIGN.md §4 (fixed-order per-body gather).
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <graintrace/core/rng.hpp>
+
+#include <cstring>
+
+using namespace graintrace::dem;
+using namespace graintrace::dem::testing;
+
+namespace {
+
+struct Outcome {
+  System system;
+  std::vector<ContactEvent> events;
+};
+
+Outcome run(int threads) {
+  RandomGasOptions gas;
+  gas.count = 1100;
+  gas.seed = 11;
+  gas.solid_fraction = 0.35;
+  Outcome out{random_gas(gas), {}};
+  graintrace::Rng rng(5);
+  for (Vec3& v : out.system.particles.velocity) v = Vec3(rng.normal(), rng.normal(), rng.normal()) * 0.05;
+  SimulationOptions options;
+  options.threads = threads;
+  options.reorder_interval = 2;
+  options.local_damping = 0.2;
+  Simulation sim(out.system, options);
+  IsotropicServo servo({100e3, 8.0 * sim.time_step(), 1.5e-4 / sim.time_step()});
+  sim.set_controller(&servo);
+  ContactEventRecorder recorder;
+  sim.set_observer(&recorder);
+  sim.step(2000);
+  EXPECT_GT(sim.rebuild_count(), 5);
+  out.events = recorder.events();
+  return out;
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+}  // namespace
+
+TEST(Determinism, OneAndTwoThreadsBitIdentical) {
+  const Outcome one = run(1);
+  const Outcome two = run(2);
+  const Particles& a = one.system.particles;
+  const Particles& b = two.system.particles;
+  EXPECT_TRUE(same_bits(a.id, b.id));
+  EXPECT_TRUE(same_bits(a.position, b.position));
+  EXPECT_TRUE(same_bits(a.velocity, b.velocity));
+  EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
+  EXPECT_TRUE(same_bits(a.force, b.force));
+  EXPECT_TRUE(same_bits(one.system.contacts.first, two.system.contacts.first));
+  EXPECT_TRUE(same_bits(one.system.contacts.history, two.system.contacts.history));
+  EXPECT_EQ(one.system.energy.boundary_work, two.system.energy.boundary_work);
+  EXPECT_EQ(one.system.energy.friction_work, two.system.energy.friction_work);
+  EXPECT_EQ(one.system.energy.local_damping_work, two.system.energy.local_damping_work);
+  EXPECT_EQ(one.system.cell.lattice(), two.system.cell.lattice());
+  ASSERT_EQ(one.events.size(), two.events.size());
+  EXPECT_GT(one.events.size(), 100u);
+  bool same_events = true;
+  for (std::size_t k = 0; k < one.events.size(); ++k) {
+    same_events = same_events && one.events[k].first_id == two.events[k].first_id &&
+                  one.events[k].second_id == two.events[k].second_id && one.events[k].kind == two.events[k].kind &&
+                  one.events[k].normal_force == two.events[k].normal_force;
+  }
+  EXPECT_TRUE(same_events);
+  std::size_t touching = 0;
+  for (std::size_t k = 0; k < one.system.contacts.size(); ++k) touching += one.system.contacts.touching(k);
+  EXPECT_GT(touching, 500u) << "the packing should be in contact";
+}
