@@ -8,9 +8,9 @@ description: >
   loading, so log strains are eps_ii = ln(H_ii / H0_ii). /contacts holds one row per active
   contact, identified by particle ids (first < second) and sub-sphere indices within each
   particle's shape; `image` is the periodic image n (integers) such that the branch vector is
-  x_second + H n - x_first; `tangential_displacement` is the stored elastic tangential
-  displacement in the world frame (the model's history); `sliding` is 1 when the contact is at
-  the Coulomb limit. /simulation records step, time, the stage that wrote the state and the
+  x_second + H n - x_first; normal, overlap and tangential_force are the model's history
+  exactly as the kernel holds it (so a continued run reproduces the bits of an uninterrupted
+  one); `sliding` is 1 when the contact is at the Coulomb limit. /simulation records step, time, the stage that wrote the state and the
   contact model in force.
 dimensions:
   C: contacts
@@ -27,5 +27,8 @@ datasets:
   /contacts/particle_id: {dtype: int64, shape: [C, 2], unit: "", description: "ids of the two particles, first < second"}
   /contacts/sub_sphere: {dtype: int32, shape: [C, 2], unit: "", description: "sub-sphere index within each particle's shape"}
   /contacts/image: {dtype: int32, shape: [C, 3], unit: "", description: "periodic image n of the second particle"}
-  /contacts/tangential_displacement: {dtype: float64, shape: [C, 3], unit: m, description: "stored elastic tangential displacement, world frame"}
+  /contacts/normal: {dtype: float64, shape: [C, 3], unit: "1", description: "unit normal, first to second, as last evaluated"}
+  /contacts/overlap: {dtype: float64, shape: [C], unit: m, description: "overlap at the last evaluation"}
+  /contacts/normal_force: {dtype: float64, shape: [C], unit: N, description: "elastic normal force at the last evaluation"}
+  /contacts/tangential_force: {dtype: float64, shape: [C, 3], unit: N, description: "stored elastic tangential force on the second particle (the model's history)"}
   /contacts/sliding: {dtype: uint8, shape: [C], unit: "", description: "1 at the Coulomb limit"}

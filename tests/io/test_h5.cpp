@@ -96,7 +96,10 @@ TEST(H5, StateRoundTripValidates) {
     contacts.write("particle_id", std::vector<std::int64_t>{10, 11}, {1, 2}, "");
     contacts.write("sub_sphere", std::vector<std::int32_t>{0, 0}, {1, 2}, "");
     contacts.write("image", std::vector<std::int32_t>{0, 1, 0}, {1, 3}, "");
-    contacts.write("tangential_displacement", std::vector<double>{1e-9, 0, 0}, {1, 3}, "m");
+    contacts.write("normal", std::vector<double>{1, 0, 0}, {1, 3}, "1");
+    contacts.write("overlap", std::vector<double>{1e-7}, {1}, "m");
+    contacts.write("normal_force", std::vector<double>{0.1}, {1}, "N");
+    contacts.write("tangential_force", std::vector<double>{0, 1e-3, 0}, {1, 3}, "N");
     contacts.write("sliding", std::vector<std::uint8_t>{1}, {1}, "");
     const io::Group sim = root.create_group("simulation");
     sim.set_attribute("step", std::int64_t{42});

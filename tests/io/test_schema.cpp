@@ -124,7 +124,10 @@ TEST(Schema, WrongShapeNamesFoundAndExpected) {
     contacts.write("particle_id", std::vector<std::int64_t>{0, 1, 0, 1}, {2, 2}, "");
     contacts.write("sub_sphere", std::vector<std::int32_t>(4, 0), {2, 2}, "");
     contacts.write("image", std::vector<std::int32_t>(6, 0), {2, 3}, "");
-    contacts.write("tangential_displacement", std::vector<double>(9, 0.0), {3, 3}, "m");  // 3 rows, C = 2
+    contacts.write("normal", std::vector<double>(6, 0.0), {2, 3}, "1");
+    contacts.write("overlap", std::vector<double>(2, 0.0), {2}, "m");
+    contacts.write("normal_force", std::vector<double>(2, 0.0), {2}, "N");
+    contacts.write("tangential_force", std::vector<double>(9, 0.0), {3, 3}, "N");  // 3 rows, C = 2
     contacts.write("sliding", std::vector<std::uint8_t>(2, 0), {2}, "");
     const io::Group sim = root.create_group("simulation");
     for (const char* name : {"stage", "contact_model"}) sim.set_attribute(name, std::string("x"));
@@ -134,7 +137,7 @@ TEST(Schema, WrongShapeNamesFoundAndExpected) {
     file.close();
   }
   const auto message = open_error(bad, "graintrace.state");
-  EXPECT_NE(message.find("dataset /contacts/tangential_displacement has shape [3, 3]"), std::string::npos) << message;
+  EXPECT_NE(message.find("dataset /contacts/tangential_force has shape [3, 3]"), std::string::npos) << message;
   EXPECT_NE(message.find("expected [C, 3] with C = 2"), std::string::npos) << message;
 }
 

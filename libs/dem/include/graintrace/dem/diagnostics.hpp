@@ -12,7 +12,9 @@
 namespace graintrace::dem {
 
 struct DiagnosticsOptions {
-  int rattler_min_contacts = 4;  ///< a body with fewer contacts among non-rattlers is a rattler (frictional spheres: 4)
+  /// A body with fewer contacts among non-rattlers is a rattler (removed iteratively). With
+  /// friction two collinear contacts can balance a grain, so 2 (frictionless spheres need 4).
+  int rattler_min_contacts = 2;
 };
 
 struct Diagnostics {
@@ -58,6 +60,6 @@ struct Diagnostics {
 /// Kinetic stress (1/V) sum_b m v' (x) v', Pa.
 [[nodiscard]] Mat3 kinetic_stress(const System& system);
 /// Rattler flags by row: bodies with fewer than min_contacts contacts, removed iteratively.
-[[nodiscard]] std::vector<std::uint8_t> find_rattlers(const System& system, int min_contacts = 4);
+[[nodiscard]] std::vector<std::uint8_t> find_rattlers(const System& system, int min_contacts = 2);
 
 }  // namespace graintrace::dem

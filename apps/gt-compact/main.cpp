@@ -1,0 +1,111 @@
+// gt-compact: isotropic compaction of a packing (or state) to a target mean stress by a servo
+// on the cell's velocity gradient, until the stress error, the unbalanced-force ratio and the
+// kinetic/elastic energy ratio are all under tolerance. With mode: fixed the cell stays put and
+// the scene runs for a number of steps (small hand-made scenes: impacts, relaxations).
+// Writes a state file (data_schema/state.yaml) with the contact history.
+#include <graintrace/core/app.hpp>
+#include <graintrace/core/error.hpp>
+#include <graintrace/dem/diagnostics.hpp>
+#include <graintrace/dem/servo.hpp>
+#include <graintrace/dem/simulation.hpp>
+#include <graintrace/stages/run_loop.hpp>
+#include <graintrace/stages/stage_params.hpp>
+#include <graintrace/stages/state_io.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+
+using namespace graintrace;
+
+int main(int argc, char** argv) {
+  AppSpec spec;
+  spec.name = "gt-compact";
+  spec.summary = "Isotropic compaction to a target mean stress (or a fixed-cell run of a small scene)";
+  spec.min_inputs = 1;
+  spec.max_inputs = 1;
+  stages::declare_engine_params(spec.params, 0.6);
+  spec.params.string("mode", "servo", "servo: compact to target_pressure; fixed: hold the cell and run `steps` steps")
+      .real("target_pressure", 100.0e3, "Pa", "mean stress to reach (paper: 100 kPa)")
+      .real("pressure_tolerance", 0.01, "1", "stop when |p - target| / target is below this")
+      .real("unbalanced_tolerance", 0.01, "1", "... and mean unbalanced force / mean contact force is below this")
+      .real("kinetic_tolerance", 1.0e-4, "1", "... and kinetic / elastic energy is below this")
+      .real("relaxation_time", 2.0e-5, "s", "servo: time over which the stress error is removed")
+      .real("max_strain_rate", 100.0, "s-1", "servo: bound on |L_ii| (fast while the packing is a gas)")
+      .integer("check_interval", 2000, "", "steps between convergence checks and progress lines")
+      .integer("max_steps", 20000000, "", "give up (exit 3) after this many steps without converging")
+      .integer("steps", 1000, "", "fixed mode: steps to run");
+  return run_app(argc, argv, spec, [](AppContext& context) {
+    const auto start = std::chrono::steady_clock::now();
+    const Params& params = context.params;
+    const std::string mode = params.string("mode");
+    if (mode != "servo" && mode != "fixed") throw bad_input("key 'mode': expected servo or fixed, found '" + mode + "'");
+    const double target = params.real("target_pressure");
+    if (!(target > 0)) throw bad_input("key 'target_pressure': must be positive");
+    const auto check_interval = params.integer("check_interval");
+    const auto max_steps = params.integer("max_steps");
+    if (check_interval <= 0) throw bad_input("key 'check_interval': must be positive");
+    if (max_steps <= 0 || params.integer("steps") < 0) throw bad_input("key 'max_steps' and 'steps': must be positive");
+
+    stages::Scene scene = stages::read_scene(context.inputs.front().string());
+    dem::System& system = scene.system;
+    stages::apply_contact_params(params, system);
+    if (!scene.contacts.empty()) dem::restore_contacts(system, scene.contacts, true);
+    dem::Simulation simulation(system, stages::simulation_options(params, context.threads));
+    spdlog::info("{} particles, model {}, dt {:.4g} s ({:.3g} of the critical step), {} thread(s)",
+                 system.particles.size(), system.model, simulation.time_step(),
+                 simulation.time_step() / simulation.critical_time_step(), simulation.threads());
+
+    dem::IsotropicServo servo({target, params.real("relaxation_time"), params.real("max_strain_rate")});
+    if (mode == "servo") {
+      simulation.set_controller(&servo);
+    } else {
+      system.cell.set_velocity_gradient(geom::Mat3::Zero());
+    }
+    const std::int64_t first_step = system.step;
+    stages::Progress progress("compact", mode == "servo" ? max_steps : params.integer("steps"));
+    dem::Diagnostics d;
+    bool converged = mode == "fixed";
+    if (mode == "fixed") {
+      for (std::int64_t done = 0; done < params.integer("steps");) {
+        const std::int64_t n = std::min(check_interval, params.integer("steps") - done);
+        simulation.step(n);
+        done += n;
+        d = dem::compute_diagnostics(system);
+        progress.update(done, fmt::format("p {:.4g} Pa, Ek {:.3g} J", d.pressure,
+                                          d.translational_kinetic_energy + d.rotational_kinetic_energy));
+      }
+    } else {
+      while (system.step - first_step < max_steps) {
+        simulation.step(check_interval);
+        d = dem::compute_diagnostics(system);
+        const double error = std::abs(d.pressure - target) / target;
+        progress.update(system.step - first_step,
+                        fmt::format("p {:.4g} Pa (error {:.2e}), e {:.4f}, unbalanced {:.2e}, Ek/Ee {:.2e}, Z {:.2f}",
+                                    d.pressure, error, d.void_ratio, d.unbalanced_force_ratio, d.kinetic_to_elastic,
+                                    d.coordination_no_rattlers));
+        const bool load_bearing = d.rattler_count < static_cast<std::int64_t>(system.particles.size());
+        if (load_bearing && error < params.real("pressure_tolerance") &&
+            d.unbalanced_force_ratio < params.real("unbalanced_tolerance") &&
+            d.kinetic_to_elastic < params.real("kinetic_tolerance")) {
+          converged = true;
+          break;
+        }
+      }
+    }
+    if (!converged)
+      throw numerical_failure("compaction did not converge in " + std::to_string(max_steps) + " steps: p " +
+                              format_real(d.pressure) + " Pa, unbalanced ratio " + format_real(d.unbalanced_force_ratio) +
+                              ", kinetic/elastic " + format_real(d.kinetic_to_elastic) + " (raise max_steps or relax the tolerances)");
+    system.cell.set_velocity_gradient(geom::Mat3::Zero());
+    simulation.rebuild();
+    d = dem::compute_diagnostics(system);
+    spdlog::info("reached p {:.5g} Pa, q {:.4g} Pa, void ratio {:.4f}, Z {:.3f} ({:.3f} without rattlers), "
+                 "unbalanced {:.2e}, kinetic/elastic {:.2e} after {} steps",
+                 d.pressure, d.deviator_stress, d.void_ratio, d.coordination, d.coordination_no_rattlers,
+                 d.unbalanced_force_ratio, d.kinetic_to_elastic, system.step - first_step);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stages::write_state_file(context.output, system, system.cell.lattice(), "compact", context.provenance, wall);
+    stages::log_timing(simulation, system.particles.size(), system.step - first_step, wall);
+  });
+}

@@ -1,0 +1,94 @@
+# Output of gt-journal: contact longevities, creation / separation rates and the persistence
+# of strong contacts, from the contact journal of a triax file.
+schema: graintrace.journal
+version: 1
+description: >
+  Paper "Contact Longevity" (Table 2) and "Persistence of Strong Contacts" (Fig. 8); the
+  definitions are those of libs/analysis/README.md (Journal). Strains: longevities are elapsed
+  |d eps11|; interval edges, strain_start / strain_end and the strong reference strain are in
+  s = -eps11 (compression positive). /contacts are individual contacts (sub-sphere pairs),
+  /neighbours particle pairs touching at one contact or more (the same as contacts for
+  spheres). In each, `initial` are the lives present at the start of loading and
+  `subsequent` those created during loading; attributes: ended (lives that ended during
+  loading and passed the collisional filter), censored (still alive at the end; not in mean,
+  median or histogram), excluded (removed by the filter), mean and median longevity of the
+  ended lives (NaN when none), censored_mean (mean elapsed strain of the censored lives, a
+  lower bound), underflow / overflow of the histogram. histogram_counts are the ended lives
+  per logarithmic bin of /longevity_edges; histogram_density = count / (total x bin width).
+  rates/: per strain interval, lives created and ended, the strain-averaged number alive and
+  the rates count / (mean_count x interval width) (Table 2 footnote b); the population's
+  attributes creation_rate / separation_rate are the rates over the whole loading.
+  /strong: the contacts strong (normal force above the mean) at s = reference_strain, and for
+  each elapsed strain the number (persisted) and fraction that stayed strong without
+  interruption through [reference, reference + elapsed]; fraction is NaN past the end.
+dimensions:
+  B: longevity histogram bins
+  B1: longevity histogram edges (B + 1)
+  R: rate intervals
+  S: elapsed strains of the strong persistence curve
+groups:
+  /summary:
+    attributes:
+      strain_start: {type: float64}
+      strain_end: {type: float64}
+      events: {type: int64}
+      collision_filter: {type: int64}
+      strong_by_pair: {type: int64}
+  /contacts:
+    attributes: &population
+      creation_rate: {type: float64}
+      separation_rate: {type: float64}
+      count_start: {type: int64}
+      count_end: {type: int64}
+      mean_count: {type: float64}
+  /neighbours:
+    attributes: *population
+  /contacts/initial:
+    attributes: &life
+      ended: {type: int64}
+      censored: {type: int64}
+      excluded: {type: int64}
+      mean: {type: float64}
+      median: {type: float64}
+      censored_mean: {type: float64}
+      underflow: {type: float64}
+      overflow: {type: float64}
+  /contacts/subsequent:
+    attributes: *life
+  /neighbours/initial:
+    attributes: *life
+  /neighbours/subsequent:
+    attributes: *life
+  /strong:
+    attributes:
+      reference_reached: {type: int64}
+      reference_strain: {type: float64}
+      strong_at_reference: {type: int64}
+      alive_at_reference: {type: int64}
+datasets:
+  /longevity_edges: {dtype: float64, shape: [B1], unit: "1", description: "logarithmic bin edges, elapsed |d eps11|"}
+  /contacts/initial/histogram_counts: {dtype: float64, shape: [B], unit: "1"}
+  /contacts/initial/histogram_density: {dtype: float64, shape: [B], unit: "1"}
+  /contacts/subsequent/histogram_counts: {dtype: float64, shape: [B], unit: "1"}
+  /contacts/subsequent/histogram_density: {dtype: float64, shape: [B], unit: "1"}
+  /neighbours/initial/histogram_counts: {dtype: float64, shape: [B], unit: "1"}
+  /neighbours/initial/histogram_density: {dtype: float64, shape: [B], unit: "1"}
+  /neighbours/subsequent/histogram_counts: {dtype: float64, shape: [B], unit: "1"}
+  /neighbours/subsequent/histogram_density: {dtype: float64, shape: [B], unit: "1"}
+  /contacts/rates/strain_begin: {dtype: float64, shape: [R], unit: "1", description: "s = -eps11"}
+  /contacts/rates/strain_end: {dtype: float64, shape: [R], unit: "1", description: "s = -eps11, clipped to the loading"}
+  /contacts/rates/created: {dtype: int64, shape: [R], unit: ""}
+  /contacts/rates/separated: {dtype: int64, shape: [R], unit: ""}
+  /contacts/rates/mean_count: {dtype: float64, shape: [R], unit: "1"}
+  /contacts/rates/creation_rate: {dtype: float64, shape: [R], unit: "1", description: "per unit strain"}
+  /contacts/rates/separation_rate: {dtype: float64, shape: [R], unit: "1", description: "per unit strain"}
+  /neighbours/rates/strain_begin: {dtype: float64, shape: [R], unit: "1"}
+  /neighbours/rates/strain_end: {dtype: float64, shape: [R], unit: "1"}
+  /neighbours/rates/created: {dtype: int64, shape: [R], unit: ""}
+  /neighbours/rates/separated: {dtype: int64, shape: [R], unit: ""}
+  /neighbours/rates/mean_count: {dtype: float64, shape: [R], unit: "1"}
+  /neighbours/rates/creation_rate: {dtype: float64, shape: [R], unit: "1"}
+  /neighbours/rates/separation_rate: {dtype: float64, shape: [R], unit: "1"}
+  /strong/elapsed: {dtype: float64, shape: [S], unit: "1", description: "elapsed d eps11 after the reference"}
+  /strong/persisted: {dtype: int64, shape: [S], unit: ""}
+  /strong/fraction: {dtype: float64, shape: [S], unit: "1"}

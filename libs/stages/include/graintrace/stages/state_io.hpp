@@ -1,0 +1,37 @@
+// State files to and from the kernel's System: a packing or state file becomes a System (with
+// its contact history when the file has one), and a System is written back as a state
+// (data_schema/state.yaml) that another stage can continue from.
+#pragma once
+#include <graintrace/dem/system.hpp>
+#include <graintrace/io/h5.hpp>
+#include <graintrace/io/particles.hpp>
+
+#include <string>
+
+namespace graintrace::stages {
+
+/// A scene read from a file.
+struct Scene {
+  dem::System system;                 ///< particles, cell, shapes, contacts (history not yet seeded)
+  std::vector<dem::ContactRecord> contacts;  ///< contact history from a state file (empty for a packing)
+  geom::Mat3 reference_lattice;       ///< H at the start of the current loading (strain reference)
+  std::string kind;                   ///< schema of the file it came from
+};
+
+/// Reads a packing, state or triax file (validated against its schema). The caller sets the
+/// model and contact parameters, then seeds the history with
+/// dem::restore_contacts(system, contacts, /*use_force=*/true) before the Simulation starts.
+[[nodiscard]] Scene read_scene(const std::string& path);
+
+/// Writes the state layout of `system` under `root` (particles in id order, contacts in id
+/// order, cell, /simulation with `stage`).
+void write_state(const io::Group& root, const dem::System& system, const geom::Mat3& reference_lattice,
+                 const std::string& stage);
+
+/// The System's particles as the plain arrays of a file, in id order.
+[[nodiscard]] io::ParticleData particle_data(const dem::System& system);
+
+/// Row-major copy of a 3x3 matrix.
+[[nodiscard]] std::vector<double> row_major(const geom::Mat3& m);
+
+}  // namespace graintrace::stages

@@ -1,0 +1,193 @@
+#include "graintrace/stages/state_io.hpp"
+
+#include <graintrace/core/error.hpp>
+#include <graintrace/io/particles.hpp>
+#include <graintrace/io/schema.hpp>
+
+#include <algorithm>
+#include <numeric>
+
+namespace graintrace::stages {
+
+namespace {
+
+geom::Mat3 from_row_major(const std::vector<double>& v) {
+  geom::Mat3 m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m(r, c) = v[3 * r + c];
+  return m;
+}
+
+geom::ShapeTable shape_table(const io::ShapeTable& shapes, const std::string& file) {
+  geom::ShapeTable table;  // holds the unit sphere as shape 0
+  for (std::size_t s = 0; s < shapes.name.size(); ++s) {
+    geom::Shape shape;
+    shape.name = shapes.name[s];
+    for (auto k = shapes.sphere_offset[s]; k < shapes.sphere_offset[s + 1]; ++k) {
+      const auto u = static_cast<std::size_t>(k);
+      shape.spheres.push_back({geom::Vec3(shapes.sphere_center[3 * u], shapes.sphere_center[3 * u + 1],
+                                          shapes.sphere_center[3 * u + 2]),
+                               shapes.sphere_radius[u]});
+    }
+    if (s == 0) {
+      if (!shape.is_sphere())
+        throw bad_input(file + ": dataset /shapes: shape 0 is '" + shape.name + "'; only spheres are simulated yet");
+      continue;
+    }
+    if (!shape.is_sphere())
+      throw bad_input(file + ": dataset /shapes: shape '" + shape.name + "' is a cluster; only spheres are simulated yet");
+    table.add(std::move(shape));
+  }
+  return table;
+}
+
+}  // namespace
+
+std::vector<double> row_major(const geom::Mat3& m) {
+  std::vector<double> v(9);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) v[3 * r + c] = m(r, c);
+  return v;
+}
+
+Scene read_scene(const std::string& path) {
+  const io::File file = io::open_checked(path, {"graintrace.packing", "graintrace.state", "graintrace.triax"});
+  const io::Group root = file.root();
+  const io::ParticleData data = io::read_particles(root);
+  Scene scene;
+  scene.kind = io::read_stamp(file).name;
+  dem::System& system = scene.system;
+  system.shapes = shape_table(data.shapes, path);
+  system.contact_params.material.density = data.density;
+  const geom::Mat3 lattice = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data.cell.data());
+  if (!(lattice.determinant() > 0)) throw bad_input(path + ": dataset /particles/all/box/edges: cell has no positive volume");
+  system.cell = geom::PeriodicCell(lattice);
+  scene.reference_lattice = lattice;
+  for (std::size_t k = 0; k < data.size(); ++k) {
+    const double r = data.radius[k];
+    const geom::Vec3 x(data.position[3 * k], data.position[3 * k + 1], data.position[3 * k + 2]);
+    const std::size_t row =
+        system.particles.add(data.id[k], r, data.mass[k], 0.4 * data.mass[k] * r * r, x, data.species[k]);
+    system.particles.velocity[row] = geom::Vec3(data.velocity[3 * k], data.velocity[3 * k + 1], data.velocity[3 * k + 2]);
+    system.particles.angular_velocity[row] =
+        geom::Vec3(data.angular_velocity[3 * k], data.angular_velocity[3 * k + 1], data.angular_velocity[3 * k + 2]);
+    system.particles.orientation[row] = geom::Quat(data.orientation[4 * k], data.orientation[4 * k + 1],
+                                                   data.orientation[4 * k + 2], data.orientation[4 * k + 3]);
+  }
+  {
+    std::vector<std::int64_t> ids = data.id;
+    std::sort(ids.begin(), ids.end());
+    if (std::adjacent_find(ids.begin(), ids.end()) != ids.end())
+      throw bad_input(path + ": dataset /particles/all/id holds a repeated id");
+  }
+  if (scene.kind == "graintrace.packing") return scene;
+
+  system.cell.set_velocity_gradient(from_row_major(root.read<double>("cell/velocity_gradient")));
+  scene.reference_lattice = from_row_major(root.read<double>("cell/reference_edges")).transpose();
+  const io::Group simulation = root.open_group("simulation");
+  system.step = simulation.integer_attribute("step");
+  system.time = simulation.real_attribute("time");
+  system.model = simulation.string_attribute("contact_model");
+  const auto ids = root.read<std::int64_t>("contacts/particle_id");
+  const auto images = root.read<std::int32_t>("contacts/image");
+  const auto normal = root.read<double>("contacts/normal");
+  const auto overlap = root.read<double>("contacts/overlap");
+  const auto normal_force = root.read<double>("contacts/normal_force");
+  const auto tangential = root.read<double>("contacts/tangential_force");
+  const auto sliding = root.read<std::uint8_t>("contacts/sliding");
+  for (std::size_t c = 0; c < sliding.size(); ++c) {
+    dem::ContactRecord record{};
+    record.branch = record.force = record.tangential_displacement = geom::Vec3::Zero();
+    record.first_id = ids[2 * c];
+    record.second_id = ids[2 * c + 1];
+    record.image = geom::Vec3i(images[3 * c], images[3 * c + 1], images[3 * c + 2]);
+    record.normal = geom::Vec3(normal[3 * c], normal[3 * c + 1], normal[3 * c + 2]);
+    record.overlap = overlap[c];
+    record.normal_force = normal_force[c];
+    record.tangential_force = geom::Vec3(tangential[3 * c], tangential[3 * c + 1], tangential[3 * c + 2]);
+    record.sliding = sliding[c] != 0;
+    scene.contacts.push_back(record);
+  }
+  return scene;
+}
+
+io::ParticleData particle_data(const dem::System& system) {
+  const dem::Particles& p = system.particles;
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  io::ParticleData data;
+  data.resize(p.size());
+  const geom::Mat3& h = system.cell.lattice();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) data.cell[3 * r + c] = h(r, c);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t row = order[k];
+    data.id[k] = p.id[row];
+    data.species[k] = p.species[row];
+    data.radius[k] = p.radius[row];
+    data.mass[k] = p.mass[row];
+    const geom::Vec3 x = system.cell.wrap(p.position[row]).position;
+    for (int a = 0; a < 3; ++a) {
+      data.position[3 * k + a] = x[a];
+      data.velocity[3 * k + a] = p.velocity[row][a];
+      data.angular_velocity[3 * k + a] = p.angular_velocity[row][a];
+    }
+    const geom::Quat& q = p.orientation[row];
+    data.orientation[4 * k] = q.w();
+    data.orientation[4 * k + 1] = q.x();
+    data.orientation[4 * k + 2] = q.y();
+    data.orientation[4 * k + 3] = q.z();
+  }
+  for (std::int32_t s = 0; s < system.shapes.size(); ++s) {
+    const geom::Shape& shape = system.shapes[s];
+    data.shapes.name.push_back(shape.name);
+    data.shapes.sphere_offset.push_back(static_cast<std::int64_t>(data.shapes.sphere_radius.size()));
+    for (const auto& sphere : shape.spheres) {
+      for (int a = 0; a < 3; ++a) data.shapes.sphere_center.push_back(sphere.centre[a]);
+      data.shapes.sphere_radius.push_back(sphere.radius);
+    }
+  }
+  data.shapes.sphere_offset.push_back(static_cast<std::int64_t>(data.shapes.sphere_radius.size()));
+  data.density = system.contact_params.material.density;
+  return data;
+}
+
+void write_state(const io::Group& root, const dem::System& system, const geom::Mat3& reference_lattice,
+                 const std::string& stage) {
+  io::write_particles(root, particle_data(system));
+  const io::Group cell = root.create_group("cell");
+  cell.write("velocity_gradient", row_major(system.cell.velocity_gradient()), {3, 3}, "s-1");
+  cell.write("reference_edges", row_major(reference_lattice.transpose()), {3, 3}, "m");
+  const auto records = dem::contact_records(system);
+  const hsize_t c = records.size();
+  std::vector<std::int64_t> ids;
+  std::vector<std::int32_t> sub(2 * c, 0), images;
+  std::vector<double> normal, overlap, normal_force, tangential;
+  std::vector<std::uint8_t> sliding;
+  for (const auto& r : records) {
+    ids.insert(ids.end(), {r.first_id, r.second_id});
+    images.insert(images.end(), {r.image[0], r.image[1], r.image[2]});
+    normal.insert(normal.end(), {r.normal[0], r.normal[1], r.normal[2]});
+    overlap.push_back(r.overlap);
+    normal_force.push_back(r.normal_force);
+    tangential.insert(tangential.end(), {r.tangential_force[0], r.tangential_force[1], r.tangential_force[2]});
+    sliding.push_back(r.sliding ? 1 : 0);
+  }
+  const io::Group contacts = root.create_group("contacts");
+  contacts.write("particle_id", ids, {c, 2}, "");
+  contacts.write("sub_sphere", sub, {c, 2}, "");
+  contacts.write("image", images, {c, 3}, "");
+  contacts.write("normal", normal, {c, 3}, "1");
+  contacts.write("overlap", overlap, {c}, "m");
+  contacts.write("normal_force", normal_force, {c}, "N");
+  contacts.write("tangential_force", tangential, {c, 3}, "N");
+  contacts.write("sliding", sliding, {c}, "");
+  const io::Group simulation = root.create_group("simulation");
+  simulation.set_attribute("step", system.step);
+  simulation.set_attribute("time", system.time);
+  simulation.set_attribute("stage", stage);
+  simulation.set_attribute("contact_model", system.model);
+}
+
+}  // namespace graintrace::stages

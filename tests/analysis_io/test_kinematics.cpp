@@ -1,0 +1,129 @@
+// Kinematics over a crafted snapshot pair: sphere q rolls without slip around an equal,
+// fixed sphere p by an angle phi about x3 (q turns by 2 phi: the coin-rotation result), in a
+// cell compressed along x1. Exact answers, to first order in phi (phi = 1e-4, so the
+// tolerances are ~1e-3 relative): du_centers = 2 phi (e3 x n), du_rigid = 0,
+// du_roll = t_p ds_p = measured migration on p = phi (e3 x n). With n at latitude 45 deg in
+// the x1-x2 plane and E = diag(-1e-4, 5e-5, 5e-5), du_ideal,t = 1.5e-4 (e3 x n), so xi1 =
+// e3 x n and the normalised xi1 components are 4/3 (centers), 0 (rigid), 2/3 (roll).
+// The same contact is built a second time across the periodic boundary (q's primary copy
+// on the other side, contact point stored in another image).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "graintrace/analysis_io/triax_reader.hpp"
+#include "graintrace/io/schema.hpp"
+#include "run_program.hpp"
+#include "triax_fixture.hpp"
+
+using namespace graintrace;
+using graintrace::fixture::run_program;
+using graintrace::fixture::scratch;
+using Vec3 = Eigen::Vector3d;
+
+namespace {
+
+constexpr double k_phi = 1e-4;
+
+Vec3 wrap(const Vec3& x, const Eigen::Matrix3d& cell) {
+  const Vec3 s = cell.inverse() * x;
+  return x - cell * s.array().floor().matrix();
+}
+
+fixture::TriaxFixture rolling_pair() {
+  const Vec3 n = Vec3(1, 1, 0).normalized();
+  const Eigen::AngleAxisd turn(k_phi, Vec3::UnitZ());
+  const Vec3 n_after = turn * n;
+  const Eigen::Matrix3d cell_a = 10 * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d cell_b = Eigen::Vector3d(10 * (1 - 1e-4), 10 * (1 + 5e-5), 10 * (1 + 5e-5)).asDiagonal();
+  fixture::TriaxFixture f;
+  f.particles = 4;
+  for (int k = 0; k < 2; ++k) {
+    const bool after = k == 1;
+    fixture::FixtureSnapshot s;
+    s.name = after ? "0b" : "0a";
+    s.strain = after ? std::log(1 - 1e-4) : 0.0;
+    s.step = after ? 110 : 100;
+    s.time = after ? 1.1 : 1.0;
+    s.cell = after ? cell_b : cell_a;
+    s.id = {0, 1, 2, 3};
+    s.radius = {1, 1, 1, 1};
+    const Vec3 m = after ? n_after : n;
+    const Vec3 p_inside(5, 5, 5), p_edge(9.5, 2, 5);
+    s.position = {p_inside, p_inside + 2 * m, p_edge, wrap(p_edge + 2 * m, s.cell)};
+    const Eigen::Quaterniond spin(Eigen::AngleAxisd(after ? 2 * k_phi : 0.0, Vec3::UnitZ()));
+    s.orientation = {Eigen::Quaterniond::Identity(), spin, Eigen::Quaterniond::Identity(), spin};
+    fixture::FixtureContact inside{0, 1, {0, 0}, {0, 0, 0}, m, p_inside + m, 1.0};
+    // Across the boundary: branch = x_3 + H (1, 0, 0) - x_2; point stored in q's image.
+    fixture::FixtureContact edge{2, 3, {0, 0}, {1, 0, 0}, m, p_edge + m - s.cell.col(0), 1.0};
+    s.contacts = {inside, edge};
+    f.snapshots.push_back(s);
+  }
+  return f;
+}
+
+}  // namespace
+
+TEST(PairContactSteps, PureRollingThroughPeriodicImage) {
+  fixture::write_triax(scratch("rolling.h5"), rolling_pair());
+  const io::File file = io::open_checked(scratch("rolling.h5").string(), {"graintrace.triax"});
+  const auto pairs = analysis_io::snapshot_pairs(analysis_io::list_snapshots(file));
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0].key, "0");
+  const auto a = analysis_io::read_snapshot(file, "0a");
+  const auto b = analysis_io::read_snapshot(file, "0b");
+  const auto steps = analysis_io::pair_contact_steps(a, b);
+  ASSERT_EQ(steps.steps.size(), 2u);
+  EXPECT_EQ(steps.unmatched, 0u);
+  const Vec3 n = Vec3(1, 1, 0).normalized();
+  const Vec3 t = Vec3::UnitZ().cross(n);
+  for (const auto& step : steps.steps) {
+    const auto m = analysis::contact_motion(step);
+    const double tol = 1e-3 * k_phi;
+    EXPECT_LT((m.du_centers - 2 * k_phi * t).norm(), tol);
+    EXPECT_LT(m.du_rigid.norm(), tol);
+    EXPECT_LT((m.du_roll - k_phi * t).norm(), tol);
+    EXPECT_LT((m.migration_p - k_phi * t).norm(), tol);
+    EXPECT_LT((m.measured_migration_p - k_phi * t).norm(), tol);
+    ASSERT_TRUE(m.frame_valid);
+    EXPECT_LT((m.xi1 - t).norm(), 1e-3);
+    EXPECT_NEAR(m.du_ideal_t.norm(), 1.5e-4, 1e-3 * 1.5e-4);
+    EXPECT_NEAR(m.latitude_deg, 45.0, 0.01);
+  }
+}
+
+TEST(GtKinematics, PureRollingStatistics) {
+  fixture::write_triax(scratch("rolling_app.h5"), rolling_pair());
+  const auto r = run_program("gt-kinematics -i rolling_app.h5 -o kinematics.h5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::File f = io::open_checked(scratch("kinematics.h5").string(), {"graintrace.kinematics"});
+  const auto root = f.root();
+  EXPECT_EQ(root.open_group("pairs").integer_attribute("count"), 1);
+  EXPECT_EQ(root.read<std::int64_t>("pairs/accepted"), (std::vector<std::int64_t>{2}));
+  EXPECT_EQ(root.read<std::uint8_t>("pairs/small_strain"), (std::vector<std::uint8_t>{1}));
+  io::Shape shape;
+  const auto mean = root.read<double>("pairs/mean", &shape);
+  ASSERT_EQ(shape, (io::Shape{1, 5, 2}));
+  const auto std_dev = root.read<double>("pairs/standard_deviation");
+  const double expected_xi1[5] = {4.0 / 3, 0.0, 2.0 / 3, 2.0 / 3, 2.0 / 3};  // centers, rigid, roll, t_p ds_p, measured
+  for (int k = 0; k < 5; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_NEAR(mean[2 * k], expected_xi1[k], 2e-3);
+    EXPECT_NEAR(mean[2 * k + 1], 0.0, 2e-3);
+    EXPECT_NEAR(std_dev[2 * k], 0.0, 1e-6);  // the two contacts are the same motion
+  }
+  // The small-strain group is this one pair; the large one is empty.
+  EXPECT_EQ(root.open_group("small_strains").integer_attribute("accepted"), 2);
+  EXPECT_EQ(root.open_group("large_strains").integer_attribute("accepted"), 0);
+  const auto small_mean = root.read<double>("small_strains/mean");
+  EXPECT_NEAR(small_mean[0], 4.0 / 3, 2e-3);
+  // Fig. 7a scatter: both contacts at (4/3, 0); Fig. 7b histogram holds both.
+  const auto xi = root.read<double>("scatter/xi");
+  ASSERT_EQ(xi.size(), 4u);
+  EXPECT_NEAR(xi[0], 4.0 / 3, 2e-3);
+  const auto counts = root.read<double>("pairs/xi1_counts", &shape);
+  ASSERT_EQ(shape, (io::Shape{1, 5, 200}));
+  double total = 0;
+  for (std::size_t k = 0; k < 200; ++k) total += counts[k];
+  EXPECT_EQ(total, 2.0);
+}
