@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <unordered_map>
 
 namespace graintrace::stages {
 
@@ -111,13 +112,15 @@ Scene read_scene(const std::string& path) {
   return scene;
 }
 
-io::ParticleData particle_data(const dem::System& system) {
+FileView file_view(const dem::System& system) {
+  FileView view;
   const dem::Particles& p = system.particles;
   std::vector<std::size_t> order(p.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
-  io::ParticleData data;
+  io::ParticleData& data = view.particles;
   data.resize(p.size());
+  std::unordered_map<std::int64_t, geom::Vec3i> shift_of;  // id -> lattice shift removed by wrapping
   const geom::Mat3& h = system.cell.lattice();
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) data.cell[3 * r + c] = h(r, c);
@@ -127,7 +130,9 @@ io::ParticleData particle_data(const dem::System& system) {
     data.species[k] = p.species[row];
     data.radius[k] = p.radius[row];
     data.mass[k] = p.mass[row];
-    const geom::Vec3 x = system.cell.wrap(p.position[row]).position;
+    const geom::Wrapped wrapped = system.cell.wrap(p.position[row]);
+    const geom::Vec3& x = wrapped.position;
+    shift_of[p.id[row]] = wrapped.shift;
     for (int a = 0; a < 3; ++a) {
       data.position[3 * k + a] = x[a];
       data.velocity[3 * k + a] = p.velocity[row][a];
@@ -150,16 +155,22 @@ io::ParticleData particle_data(const dem::System& system) {
   }
   data.shapes.sphere_offset.push_back(static_cast<std::int64_t>(data.shapes.sphere_radius.size()));
   data.density = system.contact_params.material.density;
-  return data;
+  view.contacts = dem::contact_records(system);
+  for (auto& r : view.contacts) {
+    // l = x_b + H m - x_a with x = wrapped + H n  =>  m' = m + n_b - n_a between wrapped positions.
+    r.image += shift_of.at(r.second_id) - shift_of.at(r.first_id);
+  }
+  return view;
 }
 
 void write_state(const io::Group& root, const dem::System& system, const geom::Mat3& reference_lattice,
                  const std::string& stage) {
-  io::write_particles(root, particle_data(system));
+  const FileView view = file_view(system);
+  io::write_particles(root, view.particles);
   const io::Group cell = root.create_group("cell");
   cell.write("velocity_gradient", row_major(system.cell.velocity_gradient()), {3, 3}, "s-1");
   cell.write("reference_edges", row_major(reference_lattice.transpose()), {3, 3}, "m");
-  const auto records = dem::contact_records(system);
+  const auto& records = view.contacts;
   const hsize_t c = records.size();
   std::vector<std::int64_t> ids;
   std::vector<std::int32_t> sub(2 * c, 0), images;

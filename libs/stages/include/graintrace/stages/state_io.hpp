@@ -28,8 +28,14 @@ struct Scene {
 void write_state(const io::Group& root, const dem::System& system, const geom::Mat3& reference_lattice,
                  const std::string& stage);
 
-/// The System's particles as the plain arrays of a file, in id order.
-[[nodiscard]] io::ParticleData particle_data(const dem::System& system);
+/// The System as files hold it: particles in id order with positions wrapped into the cell,
+/// and the touching contacts in id order with their periodic images taken between the
+/// wrapped positions (the kernel lets positions leave the cell between neighbour rebuilds).
+struct FileView {
+  io::ParticleData particles;
+  std::vector<dem::ContactRecord> contacts;
+};
+[[nodiscard]] FileView file_view(const dem::System& system);
 
 /// Row-major copy of a 3x3 matrix.
 [[nodiscard]] std::vector<double> row_major(const geom::Mat3& m);

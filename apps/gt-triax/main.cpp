@@ -1,0 +1,184 @@
+// gt-triax: triaxial compression at constant mean stress (the paper's loading): L11 = -rate
+// from a target inertial number (or a given rate), L22 = L33 from a servo holding p, up to a
+// final axial strain. Records the diagnostics series, the contact journal and snapshots at
+// listed strains, and writes the final state with them (data_schema/triax.yaml). With
+// mode: fixed the cell is held and the scene runs for `steps` steps with the same records.
+#include <graintrace/core/app.hpp>
+#include <graintrace/core/error.hpp>
+#include <graintrace/dem/diagnostics.hpp>
+#include <graintrace/dem/servo.hpp>
+#include <graintrace/dem/simulation.hpp>
+#include <graintrace/io/atomic.hpp>
+#include <graintrace/io/provenance.hpp>
+#include <graintrace/io/schema.hpp>
+#include <graintrace/stages/run_loop.hpp>
+#include <graintrace/stages/stage_params.hpp>
+#include <graintrace/stages/state_io.hpp>
+#include <graintrace/stages/triax_records.hpp>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+using namespace graintrace;
+
+namespace {
+
+/// Mass-median diameter (the paper's D50) of the particles, m.
+double mass_median_diameter(const dem::Particles& p) {
+  std::vector<std::pair<double, double>> sized;  // (diameter, mass)
+  double total = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    sized.emplace_back(2 * p.radius[k], p.mass[k]);
+    total += p.mass[k];
+  }
+  std::sort(sized.begin(), sized.end());
+  double below = 0;
+  for (const auto& [d, m] : sized) {
+    below += m;
+    if (below >= 0.5 * total) return d;
+  }
+  return sized.empty() ? 0.0 : sized.back().first;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  AppSpec spec;
+  spec.name = "gt-triax";
+  spec.summary = "Triaxial compression at constant mean stress, with contact journal and snapshots";
+  spec.min_inputs = 1;
+  spec.max_inputs = 1;
+  stages::declare_engine_params(spec.params, 0.6);
+  spec.params.string("mode", "triaxial", "triaxial: constant-p compression; fixed: hold the cell for `steps` steps")
+      .real("target_pressure", 100.0e3, "Pa", "mean stress held (paper: 100 kPa)")
+      .real("inertial_number", 3.0e-4, "1",
+            "target I = gamma_dot sqrt(m/(p d)) with d = D50, gamma_dot taken as 1.5 |eps_dot_11| (paper: < 3e-4)")
+      .real("axial_strain_rate", 0.0, "s-1", "|L11| given directly (0: from inertial_number)")
+      .real("final_strain", 0.46, "1", "stop at this -eps11 (paper: about 0.46)")
+      .real("relaxation_time", 2.0e-5, "s", "servo: time over which the p error is removed")
+      .real("max_lateral_rate", 100.0, "s-1", "servo: bound on the feedback part of L22 = L33")
+      .integer("series_interval", 1000, "", "steps between diagnostics rows")
+      .integer("strong_check_interval", 100, "", "steps between checks for strong/weak crossings (1: every step)")
+      .real_list("snapshot_strains", {0.0, 0.0001, 0.001, 0.01, 0.02, 0.04, 0.06, 0.1, 0.2, 0.3, 0.4}, "1",
+                 "-eps11 at which snapshot pairs are taken")
+      .real("snapshot_increment", 1.0e-5, "1", "-eps11 between the two snapshots of a pair")
+      .integer("steps", 1000, "", "fixed mode: steps to run");
+  return run_app(argc, argv, spec, [](AppContext& context) {
+    const auto start = std::chrono::steady_clock::now();
+    const Params& params = context.params;
+    const std::string mode = params.string("mode");
+    if (mode != "triaxial" && mode != "fixed") throw bad_input("key 'mode': expected triaxial or fixed, found '" + mode + "'");
+    const double target = params.real("target_pressure");
+    const double final_strain = params.real("final_strain");
+    const auto series_interval = params.integer("series_interval");
+    const double increment = params.real("snapshot_increment");
+    if (!(target > 0)) throw bad_input("key 'target_pressure': must be positive");
+    if (!(final_strain > 0 && final_strain < 1)) throw bad_input("key 'final_strain': must lie in (0, 1)");
+    if (series_interval <= 0) throw bad_input("key 'series_interval': must be positive");
+    if (!(increment > 0)) throw bad_input("key 'snapshot_increment': must be positive");
+    std::vector<double> snapshot_strains = params.real_list("snapshot_strains");
+    std::sort(snapshot_strains.begin(), snapshot_strains.end());
+    for (double s : snapshot_strains)
+      if (!(s >= 0)) throw bad_input("key 'snapshot_strains': strains must not be negative");
+
+    stages::Scene scene = stages::read_scene(context.inputs.front().string());
+    if (scene.kind == "graintrace.packing")
+      throw bad_input(context.inputs.front().string() + ": attribute /schema is graintrace.packing; gt-triax loads a "
+                      "compacted state (run gt-compact first)");
+    dem::System& system = scene.system;
+    stages::apply_contact_params(params, system);
+    dem::restore_contacts(system, scene.contacts, true);
+    const geom::Mat3 reference = system.cell.lattice();  // strains count from the start of this loading
+    dem::Simulation simulation(system, stages::simulation_options(params, context.threads));
+    simulation.refresh();
+
+    const double d50 = mass_median_diameter(system.particles);
+    const double m50 = system.contact_params.material.density * std::numbers::pi * d50 * d50 * d50 / 6;
+    double rate = params.real("axial_strain_rate");
+    if (rate == 0) rate = params.real("inertial_number") / std::sqrt(m50 / (target * d50)) / 1.5;
+    if (!(rate > 0)) throw bad_input("key 'axial_strain_rate': must be positive (or 0 to use inertial_number)");
+    dem::TriaxialServo servo({-rate, target, params.real("relaxation_time"), params.real("max_lateral_rate"), true});
+    if (mode == "triaxial") simulation.set_controller(&servo);
+    else system.cell.set_velocity_gradient(geom::Mat3::Zero());
+
+    stages::Series series(series_interval);
+    const auto strong_check = params.integer("strong_check_interval");
+    stages::Journal journal(system, reference, params.real("strong_force_ratio"), strong_check);
+    stages::Snapshots snapshots;
+    simulation.set_observer(&journal);
+    const double expected_steps = final_strain / rate / simulation.time_step();
+    spdlog::info("{} particles, D50 {:.4g} m, axial rate {:.4g} s-1, dt {:.4g} s: about {:.3g} steps to -eps11 = {}",
+                 system.particles.size(), d50, rate, simulation.time_step(), expected_steps, final_strain);
+
+    // Snapshot schedule: pairs (s, s + increment) named "<k>a", "<k>b".
+    struct Due {
+      double strain;
+      std::string name;
+    };
+    std::vector<Due> due;
+    for (std::size_t k = 0; k < snapshot_strains.size(); ++k)
+      if (snapshot_strains[k] + increment <= final_strain || mode == "fixed") {
+        due.push_back({snapshot_strains[k], std::to_string(k) + "a"});
+        due.push_back({snapshot_strains[k] + increment, std::to_string(k) + "b"});
+      }
+    std::size_t next_due = 0;
+
+    const std::int64_t first_step = system.step;
+    stages::Progress progress("triax", mode == "fixed" ? static_cast<double>(params.integer("steps")) : final_strain);
+    double output_seconds = 0;
+    auto axial = [&] { return -stages::log_strain(system.cell, reference)[0]; };
+    auto record = [&](bool series_row) {
+      const auto t0 = std::chrono::steady_clock::now();
+      if (series_row) series.add(dem::compute_diagnostics(system), stages::log_strain(system.cell, reference));
+      while (mode == "triaxial" && next_due < due.size() && axial() >= due[next_due].strain) {
+        snapshots.take(due[next_due].name, system, -axial());
+        ++next_due;
+      }
+      output_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    record(true);
+    const auto fixed_steps = params.integer("steps");
+    while (mode == "triaxial" ? axial() < final_strain : system.step - first_step < fixed_steps) {
+      simulation.step(1);
+      if ((system.step - first_step) % strong_check == 0) journal.check();
+      const bool series_row = (system.step - first_step) % series_interval == 0;
+      if (series_row || (next_due < due.size() && axial() >= due[next_due].strain)) record(series_row);
+      if (series_row) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        progress.update(mode == "fixed" ? static_cast<double>(system.step - first_step) : axial(),
+                        fmt::format("-eps11 {:.4f}, p {:.4g} Pa, error {:+.2e}, {:.3g} steps/s", axial(),
+                                    simulation.stress().trace() / 3, servo.relative_error(),
+                                    static_cast<double>(system.step - first_step) / std::max(elapsed, 1e-9)));
+      }
+    }
+    if ((system.step - first_step) % series_interval != 0) record(true);
+    if (mode == "fixed")
+      for (; next_due < due.size(); ++next_due) snapshots.take(due[next_due].name, system, -axial());
+    system.cell.set_velocity_gradient(geom::Mat3::Zero());
+
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto t0 = std::chrono::steady_clock::now();
+    io::AtomicOutput output(context.output);
+    {
+      io::File file = io::File::create(output.temp_path());
+      const io::Group root = file.root();
+      io::stamp(root, io::schema("graintrace.triax"), context.provenance.program, context.provenance.version);
+      stages::write_state(root, system, reference, "triax");
+      series.write(root);
+      journal.write(root);
+      snapshots.write(root);
+      io::write_provenance(root, context.provenance, wall);
+      file.close();
+    }
+    output.commit();
+    output_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto d = dem::compute_diagnostics(system);
+    spdlog::info("reached -eps11 {:.4f}: p {:.5g} Pa, q/p {:.4f}, void ratio {:.4f}; {} journal events, {} snapshots",
+                 axial(), d.pressure, d.deviator_stress / d.pressure, d.void_ratio, journal.size(), snapshots.size());
+    stages::log_timing(simulation, system.particles.size(), system.step - first_step, wall + output_seconds,
+                       output_seconds);
+  });
+}
