@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
       .real("target_pressure", 100.0e3, "Pa", "mean stress to reach (paper: 100 kPa)")
       .real("pressure_tolerance", 0.01, "1", "stop when |p - target| / target is below this")
       .real("unbalanced_tolerance", 0.01, "1", "... and mean unbalanced force / mean contact force is below this")
-      .real("kinetic_tolerance", 1.0e-4, "1", "... and kinetic / elastic energy is below this")
+      .real("kinetic_tolerance", 1.0e-3, "1", "... and kinetic / elastic energy is below this (paper, loading: < 0.03)")
       .real("relaxation_time", 2.0e-5, "s", "servo: time over which the stress error is removed")
       .real("max_strain_rate", 100.0, "s-1", "servo: bound on |L_ii| (fast while the packing is a gas)")
       .integer("check_interval", 2000, "", "steps between convergence checks and progress lines")

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
             "target I = gamma_dot sqrt(m/(p d)) with d = D50, gamma_dot taken as 1.5 |eps_dot_11| (paper: < 3e-4)")
       .real("axial_strain_rate", 0.0, "s-1", "|L11| given directly (0: from inertial_number)")
       .real("final_strain", 0.46, "1", "stop at this -eps11 (paper: about 0.46)")
-      .real("relaxation_time", 2.0e-5, "s", "servo: time over which the p error is removed")
+      .real("relaxation_time", 2.0e-6, "s", "servo: time over which the p error is removed")
       .real("max_lateral_rate", 100.0, "s-1", "servo: bound on the feedback part of L22 = L33")
       .integer("series_interval", 1000, "", "steps between diagnostics rows")
       .integer("strong_check_interval", 100, "", "steps between checks for strong/weak crossings (1: every step)")

@@ -1,0 +1,6 @@
+# gt-compact and gt-triax run as users run them, on tiny scenes.
+add_executable(graintrace_stages_tests test_programs.cpp)
+target_link_libraries(graintrace_stages_tests PRIVATE graintrace::stages GTest::gtest_main graintrace_warnings)
+target_compile_definitions(graintrace_stages_tests PRIVATE GT_BIN_DIR="$<TARGET_FILE_DIR:gt-triax>")
+add_dependencies(graintrace_stages_tests gt-pack gt-compact gt-triax)
+gtest_discover_tests(graintrace_stages_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,119 @@
+// The simulation programs end to end: a two-sphere impact in a fixed cell (closed form: an
+// elastic Hertz impact reverses the velocities), a tiny compaction and triaxial run whose
+// output validates and whose journal balances, and bad input refused with exit code 2.
+#include <graintrace/io/h5.hpp>
+#include <graintrace/io/schema.hpp>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace graintrace;
+
+namespace {
+
+const fs::path& work_dir() {
+  static const fs::path dir = [] {
+    const auto d = fs::temp_directory_path() / ("gt_stages_test_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+struct Result {
+  int exit_code;
+  std::string err;
+};
+
+Result run(const std::string& args) {
+  const auto err = work_dir() / "stderr.txt";
+  const std::string command =
+      "cd " + work_dir().string() + " && " + GT_BIN_DIR + "/" + args + " --log-level warn 2> " + err.string() + " > /dev/null";
+  const int status = std::system(command.c_str());
+  std::ifstream in(err);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+// A compacted 150-sphere state, made once for the tests that need one.
+const std::string& compacted() {
+  static const std::string name = [] {
+    EXPECT_EQ(run("gt-pack --set count=150 --set solid_fraction=0.45 -o p150.h5").exit_code, 0);
+    const Result r = run("gt-compact -i p150.h5 -o c150.h5 --threads 1");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return std::string("c150.h5");
+  }();
+  return name;
+}
+
+}  // namespace
+
+TEST(Programs, FixedCellHertzImpactReversesVelocities) {
+  // Two equal spheres (r = 0.1 mm) approach head on at 0.05 m/s each in a large fixed cell.
+  // An undamped Hertz impact is elastic (Johnson 1985, §11.4): after separation each velocity
+  // is reversed. Tolerance 1e-3 relative (time integration).
+  std::ofstream(work_dir() / "pair.csv") << "x,y,z,radius,vx\n0.90e-3,1e-3,1e-3,1e-4,0.05\n1.105e-3,1e-3,1e-3,1e-4,-0.05\n";
+  ASSERT_EQ(run("gt-pack -i pair.csv --set 'cell=[2.0e-3, 2.0e-3, 2.0e-3]' -o pair.h5").exit_code, 0);
+  const Result r = run("gt-compact -i pair.h5 -o after.h5 --set mode=fixed --set steps=40000 --threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::File file = io::open_checked((work_dir() / "after.h5").string(), {"graintrace.state"});
+  const auto v = file.root().read<double>("particles/all/velocity");
+  EXPECT_NEAR(v[0], -0.05, 5e-5);
+  EXPECT_NEAR(v[3], 0.05, 5e-5);
+  EXPECT_NEAR(v[1], 0.0, 1e-9);
+  EXPECT_EQ(file.root().dataset_shape("contacts/particle_id")[0], 0u) << "the spheres should have separated";
+}
+
+TEST(Programs, CompactionReachesTargetPressure) {
+  const std::string state = compacted();
+  const io::File file = io::open_checked((work_dir() / state).string(), {"graintrace.state"});
+  EXPECT_GT(file.root().dataset_shape("contacts/particle_id")[0], 100u);
+  EXPECT_EQ(file.root().open_group("simulation").string_attribute("stage"), "compact");
+}
+
+TEST(Programs, TriaxialRunWritesAValidBalancedJournal) {
+  const std::string state = compacted();
+  const Result r = run("gt-triax -i " + state + " -o t150.h5 --threads 1 --set final_strain=0.002 "
+                       "--set 'snapshot_strains=[0.0, 0.001]'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::File file = io::open_checked((work_dir() / "t150.h5").string(), {"graintrace.triax"});
+  const io::Group root = file.root();
+  // Every creation and extinction is journaled: initial + created - broken = final contacts.
+  const auto kind = root.read<std::uint8_t>("journal/kind");
+  const auto created = std::count(kind.begin(), kind.end(), 0);
+  const auto broken = std::count(kind.begin(), kind.end(), 1);
+  const auto initial = static_cast<long>(root.dataset_shape("journal/initial/normal_force")[0]);
+  const auto final_contacts = static_cast<long>(root.dataset_shape("contacts/particle_id")[0]);
+  EXPECT_EQ(initial + created - broken, final_contacts);
+  // Reached the strain, with four snapshots (two pairs) and p held near the target.
+  const auto strain = root.read<double>("series/strain");
+  EXPECT_LE(strain[strain.size() - 3], -0.002);
+  EXPECT_EQ(root.open_group("snapshots").children().size(), 4u);
+  const auto p = root.read<double>("series/pressure");
+  double sum = 0;
+  for (double x : p) sum += x;
+  EXPECT_NEAR(sum / static_cast<double>(p.size()) / 1e5, 1.0, 0.1);
+}
+
+TEST(Programs, TriaxRefusesAPackingAndBadParameters) {
+  ASSERT_EQ(run("gt-pack --set count=20 -o loose.h5").exit_code, 0);
+  const Result packing = run("gt-triax -i loose.h5 -o never.h5");
+  EXPECT_EQ(packing.exit_code, 2);
+  EXPECT_NE(packing.err.find("loose.h5"), std::string::npos) << packing.err;
+  EXPECT_FALSE(fs::exists(work_dir() / "never.h5"));
+  const Result strain = run("gt-triax -i " + compacted() + " -o never.h5 --set final_strain=-0.1");
+  EXPECT_EQ(strain.exit_code, 2);
+  EXPECT_NE(strain.err.find("final_strain"), std::string::npos) << strain.err;
+  const Result model = run("gt-compact -i loose.h5 -o never.h5 --set model=jelly");
+  EXPECT_EQ(model.exit_code, 2);
+  EXPECT_NE(model.err.find("jelly"), std::string::npos) << model.err;
+  EXPECT_FALSE(fs::exists(work_dir() / "never.h5"));
+}
