@@ -1,4 +1,7 @@
-# The paper's sphere assembly: 6400 spheres, 0.075-0.28 mm, D50 0.165 mm (Kuhn, contact transience).
+# The paper's sphere assembly (Kuhn, contact transience): 6400 spheres, 0.075-0.28 mm,
+# D50 0.165 mm, compacted isotropically to 100 kPa, then compressed triaxially at constant
+# p = 100 kPa to 46 % axial strain at inertial number 3e-4, Hertz-Mindlin, mu 0.6,
+# G 29 GPa, nu 0.15. Expect hours on 2 cores; resume by running the same command again.
 pipeline: paper-spheres
 run_dir: runs/paper-spheres
 stages:
@@ -7,8 +10,36 @@ stages:
     outputs: [packing.h5]
     params:
       count: 6400
-      solid_fraction: 0.3
+      solid_fraction: 0.4
       diameter_min: 0.075e-3
       diameter_median: 0.165e-3
       diameter_max: 0.28e-3
       seed: 1
+  compact:
+    program: gt-compact
+    inputs: [pack]
+    outputs: [compacted.h5]
+    params:
+      target_pressure: 1.0e5
+      friction: 0.6
+  triax:
+    program: gt-triax
+    inputs: [compact]
+    outputs: [triax.h5]
+    params:
+      target_pressure: 1.0e5
+      inertial_number: 3.0e-4
+      final_strain: 0.46
+      friction: 0.6
+  journal:
+    program: gt-journal
+    inputs: [triax]
+    outputs: [journal.h5]
+  kinematics:
+    program: gt-kinematics
+    inputs: [triax]
+    outputs: [kinematics.h5]
+  graph:
+    program: gt-graph
+    inputs: [triax]
+    outputs: [graph.h5]

@@ -2,7 +2,7 @@
 # triax files (journal in chunks, snapshots, snapshot pairs) into the in-memory algorithms of
 # graintrace::analysis and writes their journal, kinematics and graph outputs.
 add_library(graintrace_analysis_io
-  src/chunked.cpp src/triax_reader.cpp src/output.cpp
+  src/triax_reader.cpp src/output.cpp
   src/journal_stage.cpp src/kinematics_stage.cpp src/graph_stage.cpp)
 add_library(graintrace::analysis_io ALIAS graintrace_analysis_io)
 target_include_directories(graintrace_analysis_io PUBLIC include)

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "graintrace/analysis_io/chunked.hpp"
+#include "graintrace/io/row_reader.hpp"
 #include "graintrace/io/schema.hpp"
 #include "run_program.hpp"
 #include "triax_fixture.hpp"
@@ -144,7 +144,7 @@ TEST(GtJournal, ChunkedReadsMatchOneChunk) {
   }
 }
 
-TEST(RowReader, ReadsRowBlocks) {
+TEST(io::RowReader, ReadsRowBlocks) {
   fixture::write_triax(scratch("rows.h5"), known_journal());
   const io::File f = io::open_checked(scratch("rows.h5").string(), {"graintrace.triax"});
   const analysis_io::RowReader ids(f.root().open_group("/journal"), "particle_id");

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <map>
 
-#include "graintrace/analysis_io/chunked.hpp"
+#include "graintrace/io/row_reader.hpp"
 #include "graintrace/core/error.hpp"
 
 namespace graintrace::analysis_io {
@@ -205,11 +205,11 @@ std::size_t read_journal(const io::File& file, std::size_t chunk_rows,
                          const std::function<void(std::span<const analysis::JournalEvent>)>& consume) {
   if (chunk_rows == 0) throw std::logic_error("read_journal: chunk_rows must be positive");
   const io::Group journal = file.root().open_group("/journal");
-  const RowReader step(journal, "step"), strain(journal, "strain"), kind(journal, "kind"),
+  const io::RowReader step(journal, "step"), strain(journal, "strain"), kind(journal, "kind"),
       particle(journal, "particle_id"), sub(journal, "sub_sphere"), force(journal, "normal_force"),
       count(journal, "contact_count");
   const hsize_t rows = step.rows();
-  for (const RowReader* r : {&strain, &kind, &particle, &sub, &force, &count})
+  for (const io::RowReader* r : {&strain, &kind, &particle, &sub, &force, &count})
     if (r->rows() != rows)
       throw bad_input(r->where() + " has " + std::to_string(r->rows()) + " rows, expected " + std::to_string(rows) +
                       " as /journal/step");

@@ -18,7 +18,9 @@ Handle type_handle(hid_t id) { return {id, H5Tclose}; }
 Handle plist_handle(hid_t id) { return {id, H5Pclose}; }
 Handle attribute_handle(hid_t id) { return {id, H5Aclose}; }
 
-hid_t memory_type(Dtype dtype) {
+}  // namespace
+
+hid_t native_type(Dtype dtype) {
   switch (dtype) {
     case Dtype::float64: return H5T_NATIVE_DOUBLE;
     case Dtype::int64: return H5T_NATIVE_INT64;
@@ -28,6 +30,8 @@ hid_t memory_type(Dtype dtype) {
   }
   throw std::logic_error("no memory type for strings");
 }
+
+namespace {
 
 hid_t file_type(Dtype dtype) {
   switch (dtype) {
@@ -284,7 +288,7 @@ void Group::write_raw(const std::string& name, Dtype dtype, const void* data, co
   Handle dataset = dataset_handle(
       H5Dcreate2(id(), name.c_str(), file_type(dtype), space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT));
   if (!dataset.valid()) fail_write(where);
-  if (count > 0 && H5Dwrite(dataset.id(), memory_type(dtype), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+  if (count > 0 && H5Dwrite(dataset.id(), native_type(dtype), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     fail_write(where);
   Handle type = string_type();
   const char* text = unit.c_str();
@@ -353,7 +357,7 @@ void Group::read_raw(const std::string& relative_path, Dtype dtype, std::vector<
   const Dtype stored = classify(type.id(), where);
   if (stored == Dtype::string) throw bad_input(where + ": holds strings, expected numbers");
   data.resize(element_count(dims));
-  if (!data.empty() && H5Dread(dataset.id(), memory_type(dtype), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+  if (!data.empty() && H5Dread(dataset.id(), native_type(dtype), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
     throw bad_input(where + ": cannot be read (truncated file?)");
   if (shape != nullptr) *shape = dims;
 }
@@ -420,7 +424,7 @@ void Table::append_raw(Dtype dtype, const void* data, hsize_t rows) {
   const hsize_t count[2] = {rows, columns_};
   H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start, nullptr, count, nullptr);
   Handle memory_space = space_handle(H5Screate_simple(2, count, nullptr));
-  if (H5Dwrite(dataset_.id(), memory_type(dtype), memory_space.id(), file_space.id(), H5P_DEFAULT, data) < 0)
+  if (H5Dwrite(dataset_.id(), native_type(dtype), memory_space.id(), file_space.id(), H5P_DEFAULT, data) < 0)
     fail_write(where_);
   rows_ += rows;
 }

@@ -50,6 +50,9 @@ template <> struct DtypeOf<std::uint8_t> { static constexpr Dtype value = Dtype:
 
 using Shape = std::vector<hsize_t>;
 
+/// The native (in-memory) HDF5 type of a numeric element type.
+[[nodiscard]] hid_t native_type(Dtype dtype);
+
 /// A group (or the file's root group) of an open file; `file` names the file in errors.
 class Group {
  public:

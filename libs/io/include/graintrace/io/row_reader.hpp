@@ -8,13 +8,13 @@
 
 #include "graintrace/io/h5.hpp"
 
-namespace graintrace::analysis_io {
+namespace graintrace::io {
 
 /// An open numeric dataset read by rows.
 class RowReader {
  public:
   /// Opens `relative_path` under `group`; bad_input naming file and dataset when absent.
-  RowReader(const io::Group& group, const std::string& relative_path);
+  RowReader(const Group& group, const std::string& relative_path);
   /// Rows (first dimension).
   [[nodiscard]] hsize_t rows() const { return rows_; }
   /// Elements per row (product of the other dimensions; 1 for a 1-D dataset).
@@ -24,18 +24,18 @@ class RowReader {
   template <typename T>
   void read(hsize_t first, hsize_t count, std::vector<T>& out) const {
     out.resize(static_cast<std::size_t>(count * row_size_));
-    read_raw(io::DtypeOf<T>::value, first, count, out.data());
+    read_raw(DtypeOf<T>::value, first, count, out.data());
   }
   /// "file: dataset /path" for messages.
   [[nodiscard]] const std::string& where() const { return where_; }
 
  private:
-  void read_raw(io::Dtype dtype, hsize_t first, hsize_t count, void* out) const;
-  io::Handle dataset_;
-  io::Shape dims_;
+  void read_raw(Dtype dtype, hsize_t first, hsize_t count, void* out) const;
+  Handle dataset_;
+  Shape dims_;
   hsize_t rows_ = 0;
   hsize_t row_size_ = 1;
   std::string where_;
 };
 
-}  // namespace graintrace::analysis_io
+}  // namespace graintrace::io

@@ -1,0 +1,125 @@
+// gt-xdmf on a crafted triax file whose snapshot ids are not 0..N-1 in row order and whose
+// contacts cross the periodic boundary: the XDMF parses, every HDF dataset it references
+// exists with the declared dimensions, contact lines connect the right rows (or the image
+// node at x_second + H n), and the triax file is left untouched.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "graintrace/core/sha256.hpp"
+#include "report_fixture.hpp"
+#include "triax_fixture.hpp"
+#include "xml_lite.hpp"
+
+using namespace graintrace;
+using namespace graintrace::report_test;
+
+namespace {
+
+fixture::FixtureSnapshot snapshot(const std::string& name, double strain, std::int64_t step, double shift) {
+  fixture::FixtureSnapshot s;
+  s.name = name;
+  s.strain = strain;
+  s.step = step;
+  s.time = 0.01 * static_cast<double>(step);
+  s.cell = 10.0 * Eigen::Matrix3d::Identity();
+  s.id = {5, 3, 9, 1};
+  s.radius = {0.5, 0.6, 0.7, 0.8};
+  s.position = {{1, 1, 0.3 + shift}, {1, 2, 0.3}, {1, 1, 9.5}, {9.6, 1, 9.5}};
+  fixture::FixtureContact a;  // rows 1 and 0, no image
+  a.first = 3;
+  a.second = 5;
+  a.normal_force = 2.0;
+  fixture::FixtureContact b;  // 5 (row 0) with 9 (row 2) through the image below: z 9.5 - 10
+  b.first = 5;
+  b.second = 9;
+  b.image = {0, 0, -1};
+  b.normal_force = 3.0;
+  fixture::FixtureContact c;  // 1 (row 3) with 9 (row 2) through the image to the right: x 1 + 10
+  c.first = 1;
+  c.second = 9;
+  c.image = {1, 0, 0};
+  c.normal_force = 4.0;
+  s.contacts = {a, b, c};
+  return s;
+}
+
+std::vector<std::string> words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+}  // namespace
+
+TEST(GtXdmf, ReferencesExistWithDeclaredDimensions) {
+  fixture::TriaxFixture f;
+  f.snapshots = {snapshot("0b", -0.0011, 110, 0.01), snapshot("0a", -0.001, 100, 0.0)};
+  fixture::write_triax(scratch("tx.h5"), f);
+  const std::string before = sha256_file(scratch("tx.h5"));
+  const auto r = run_program("gt-xdmf -i tx.h5 -o view/tx.xdmf");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(sha256_file(scratch("tx.h5")), before);
+  const auto root = xml::Parser(read_text(scratch("view/tx.xdmf"))).parse();
+  ASSERT_EQ(root->name, "Xdmf");
+  EXPECT_EQ(root->attributes.at("Version"), "3.0");
+
+  // Two time steps, in step order (0a first), each with particles, contacts and the box.
+  std::vector<const xml::Element*> grids, times, items;
+  root->collect("Grid", grids);
+  root->collect("Time", times);
+  root->collect("DataItem", items);
+  ASSERT_EQ(times.size(), 2u);
+  EXPECT_LT(std::stod(times[0]->attributes.at("Value")), std::stod(times[1]->attributes.at("Value")));
+  EXPECT_EQ(grids.size(), 1u + 2u * 4u);
+  EXPECT_EQ(grids[1]->attributes.at("Name"), "0a");
+
+  std::size_t hdf_items = 0;
+  for (const auto* item : items) {
+    if (item->attributes.at("Format") != "HDF") continue;
+    ++hdf_items;
+    const std::string where = words(item->text).at(0);
+    const auto colon = where.find(':');
+    ASSERT_NE(colon, std::string::npos) << where;
+    const auto file_path = scratch("view") / where.substr(0, colon);
+    const std::string dataset = where.substr(colon + 1);
+    SCOPED_TRACE(where);
+    const io::File file = io::File::open_read(file_path);
+    ASSERT_TRUE(file.root().is_dataset(dataset));
+    const io::Shape shape = file.root().dataset_shape(dataset);
+    const auto dims = words(item->attributes.at("Dimensions"));
+    ASSERT_EQ(dims.size(), shape.size());
+    for (std::size_t k = 0; k < dims.size(); ++k) EXPECT_EQ(std::stoull(dims[k]), shape[k]);
+    const auto dtype = file.root().dataset_dtype(dataset);
+    const std::string number = item->attributes.at("NumberType");
+    const int precision = std::stoi(item->attributes.at("Precision"));
+    if (dtype == io::Dtype::float64) { EXPECT_TRUE(number == "Float" && precision == 8); }
+    if (dtype == io::Dtype::int64) { EXPECT_TRUE(number == "Int" && precision == 8); }
+    if (dtype == io::Dtype::uint8) { EXPECT_TRUE(number == "UChar" && precision == 1); }
+  }
+  EXPECT_EQ(hdf_items, 2u * (5 + 5 + 1));  // particles: geometry + 4; contacts: 2 + 3; box: 1
+  EXPECT_TRUE(std::filesystem::exists(scratch("view/tx.xdmf.h5")));
+
+  // Connectivity of 0a: rows by id (5 -> 0, 3 -> 1, 9 -> 2, 1 -> 3); crossing contacts end
+  // at image nodes 4 and 5 placed at x_9 + H n.
+  const io::File side = io::File::open_read(scratch("view/tx.xdmf.h5"));
+  const auto connectivity = side.root().read<std::int64_t>("snapshots/0a/connectivity");
+  EXPECT_EQ(connectivity, (std::vector<std::int64_t>{1, 0, 0, 4, 3, 5}));
+  io::Shape shape;
+  const auto nodes = side.root().read<double>("snapshots/0a/nodes", &shape);
+  ASSERT_EQ(shape, (io::Shape{6, 3}));
+  EXPECT_EQ(std::vector<double>(nodes.begin() + 12, nodes.end()), (std::vector<double>{1, 1, -0.5, 11, 1, 9.5}));
+  const auto box = side.root().read<double>("snapshots/0a/box_nodes");
+  EXPECT_EQ(std::vector<double>(box.begin() + 18, box.begin() + 21), (std::vector<double>{10, 10, 10}));
+  for (const auto& name : side.root().children()) EXPECT_NE(name.front(), '.');
+}
+
+TEST(GtXdmf, FileWithoutSnapshotsIsRefused) {
+  fixture::write_triax(scratch("nosnap.h5"), fixture::TriaxFixture{});
+  const auto r = run_program("gt-xdmf -i nosnap.h5 -o nosnap.xdmf");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no snapshot"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(scratch("nosnap.xdmf")));
+  EXPECT_FALSE(std::filesystem::exists(scratch("nosnap.xdmf.h5")));
+}
