@@ -41,3 +41,11 @@ stages:
     params:
       chi_strains: [0.0, 0.01]
       chain_reference_strain: 0.005
+  report:
+    program: gt-report
+    inputs: [compact, triax, journal, kinematics, graph]
+    outputs: [index.html]
+  paraview:
+    program: gt-xdmf
+    inputs: [triax]
+    outputs: [triax.xdmf]
