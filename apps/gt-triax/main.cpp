@@ -11,6 +11,8 @@
 #include <graintrace/io/atomic.hpp>
 #include <graintrace/io/provenance.hpp>
 #include <graintrace/io/schema.hpp>
+#include <graintrace/dem/checkpoint.hpp>
+#include <graintrace/stages/checkpoint_io.hpp>
 #include <graintrace/stages/run_loop.hpp>
 #include <graintrace/stages/stage_params.hpp>
 #include <graintrace/stages/state_io.hpp>
@@ -65,7 +67,8 @@ int main(int argc, char** argv) {
       .real_list("snapshot_strains", {0.0, 0.0001, 0.001, 0.01, 0.02, 0.04, 0.06, 0.1, 0.2, 0.3, 0.4}, "1",
                  "-eps11 at which snapshot pairs are taken")
       .real("snapshot_increment", 1.0e-5, "1", "-eps11 between the two snapshots of a pair")
-      .integer("steps", 1000, "", "fixed mode: steps to run");
+      .integer("steps", 1000, "", "fixed mode: steps to run")
+      .real("checkpoint_minutes", 10.0, "min", "wall time between checkpoints (OUTPUT.checkpoint; 0: none)");
   return run_app(argc, argv, spec, [](AppContext& context) {
     const auto start = std::chrono::steady_clock::now();
     const Params& params = context.params;
@@ -125,10 +128,38 @@ int main(int argc, char** argv) {
         due.push_back({snapshot_strains[k] + increment, std::to_string(k) + "b"});
       }
     std::size_t next_due = 0;
-
-    const std::int64_t first_step = system.step;
-    stages::Progress progress("triax", mode == "fixed" ? static_cast<double>(params.integer("steps")) : final_strain);
     double output_seconds = 0;
+
+    // Resume from a checkpoint of this very run (same program, parameters and inputs).
+    const double checkpoint_minutes = params.real("checkpoint_minutes");
+    if (!(checkpoint_minutes >= 0)) throw bad_input("key 'checkpoint_minutes': must not be negative");
+    const auto checkpoint_file = stages::checkpoint_path(context.output);
+    const std::string key = stages::resume_key(context.provenance);
+    const std::int64_t first_step = system.step;
+    if (const auto checkpoint = stages::read_checkpoint(checkpoint_file, key, [&](const io::Group& records) {
+          series.read(records);
+          journal.read(records);
+          snapshots.read(records);
+        })) {
+      dem::restore(simulation, checkpoint->image);
+      next_due = static_cast<std::size_t>(checkpoint->next_snapshot);
+      spdlog::info("resumed from {} at step {} (-eps11 {:.5f})", checkpoint_file.string(), system.step,
+                   -stages::log_strain(system.cell, reference)[0]);
+    }
+    auto last_checkpoint = std::chrono::steady_clock::now();
+    auto write_checkpoint = [&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      stages::write_checkpoint(checkpoint_file, dem::capture(simulation), key, static_cast<std::int64_t>(next_due),
+                               context.provenance, [&](const io::Group& records) {
+                                 series.write(records);
+                                 journal.write(records);
+                                 snapshots.write(records);
+                               });
+      last_checkpoint = std::chrono::steady_clock::now();
+      output_seconds += std::chrono::duration<double>(last_checkpoint - t0).count();
+    };
+
+    stages::Progress progress("triax", mode == "fixed" ? static_cast<double>(params.integer("steps")) : final_strain);
     auto axial = [&] { return -stages::log_strain(system.cell, reference)[0]; };
     auto record = [&](bool series_row) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -139,13 +170,18 @@ int main(int argc, char** argv) {
       }
       output_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
-    record(true);
+    if (system.step == first_step) record(true);
     const auto fixed_steps = params.integer("steps");
     while (mode == "triaxial" ? axial() < final_strain : system.step - first_step < fixed_steps) {
       simulation.step(1);
-      if ((system.step - first_step) % strong_check == 0) journal.check();
+      const bool checked = (system.step - first_step) % strong_check == 0;
+      if (checked) journal.check();
       const bool series_row = (system.step - first_step) % series_interval == 0;
       if (series_row || (next_due < due.size() && axial() >= due[next_due].strain)) record(series_row);
+      // Checkpoints only right after a strong/weak check, so no crossing is pending in them.
+      if (checked && checkpoint_minutes > 0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >= 60 * checkpoint_minutes)
+        write_checkpoint();
       if (series_row) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         progress.update(mode == "fixed" ? static_cast<double>(system.step - first_step) : axial(),
@@ -174,6 +210,8 @@ int main(int argc, char** argv) {
       file.close();
     }
     output.commit();
+    std::error_code ignored;
+    std::filesystem::remove(checkpoint_file, ignored);
     output_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto d = dem::compute_diagnostics(system);
     spdlog::info("reached -eps11 {:.4f}: p {:.5g} Pa, q/p {:.4f}, void ratio {:.4f}; {} journal events, {} snapshots",

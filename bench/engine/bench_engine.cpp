@@ -4,89 +4,18 @@
 // (frictionless compaction, then mu = 0.6). The packing is cached as a raw binary file in the
 // build folder so repeated runs skip the compaction. Two loadings: held (L = 0) and triaxial
 // compression at constant p (servo every step), each on 1 and 2 threads.
-#include <graintrace/dem/dem.hpp>
+#include "../common/jammed_packing.hpp"
 
 #include <benchmark/benchmark.h>
-
-#include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <memory>
 
 using namespace graintrace::dem;
 
 namespace {
 
-constexpr std::int64_t k_count = 6400;
-
-System compact() {
-  RandomGasOptions gas;
-  gas.count = k_count;
-  gas.min_radius = 0.070e-3;
-  gas.max_radius = 0.095e-3;
-  gas.solid_fraction = 0.35;
-  gas.seed = 2024;
-  System system = random_gas(gas);
-  system.contact_params.friction = 0.0;
-  SimulationOptions options;
-  options.local_damping = 0.7;
-  options.threads = 1;
-  Simulation sim(system, options);
-  IsotropicServo servo({100e3, 8.0 * sim.time_step(), 2e-5 / sim.time_step()});
-  sim.set_controller(&servo);
-  int settled = 0;
-  for (int k = 0; k < 400 && settled < 3; ++k) {
-    sim.step(500);
-    settled = std::abs(servo.relative_error()) < 0.01 ? settled + 1 : 0;
-  }
-  system.contact_params.friction = 0.6;
-  system.cell.set_velocity_gradient(Mat3::Zero());
-  const Diagnostics d = compute_diagnostics(system);
-  std::fprintf(stderr, "compacted %lld spheres: p %.4g Pa, e %.4f, Z %.3f after %lld steps\n",
-               static_cast<long long>(k_count), d.pressure, d.void_ratio, d.coordination,
-               static_cast<long long>(system.step));
-  return system;
-}
-
-void save(const System& s, const char* path) {
-  std::ofstream out(path, std::ios::binary);
-  const std::int64_t n = static_cast<std::int64_t>(s.particles.size());
-  out.write(reinterpret_cast<const char*>(&n), sizeof n);
-  out.write(reinterpret_cast<const char*>(s.cell.lattice().data()), 9 * sizeof(double));
-  for (std::size_t b = 0; b < s.particles.size(); ++b) {
-    out.write(reinterpret_cast<const char*>(&s.particles.id[b]), sizeof(std::int64_t));
-    out.write(reinterpret_cast<const char*>(&s.particles.radius[b]), sizeof(double));
-    out.write(reinterpret_cast<const char*>(s.particles.position[b].data()), 3 * sizeof(double));
-  }
-}
-
-bool load(System& s, const char* path) {
-  std::ifstream in(path, std::ios::binary);
-  std::int64_t n = 0;
-  if (!in.read(reinterpret_cast<char*>(&n), sizeof n) || n != k_count) return false;
-  Mat3 h;
-  in.read(reinterpret_cast<char*>(h.data()), 9 * sizeof(double));
-  s.cell = graintrace::geom::PeriodicCell(h);
-  for (std::int64_t k = 0; k < n; ++k) {
-    std::int64_t id = 0;
-    double r = 0.0;
-    Vec3 x;
-    in.read(reinterpret_cast<char*>(&id), sizeof id);
-    in.read(reinterpret_cast<char*>(&r), sizeof r);
-    in.read(reinterpret_cast<char*>(x.data()), 3 * sizeof(double));
-    s.add_sphere(id, r, x);
-  }
-  return static_cast<bool>(in);
-}
+constexpr std::int64_t k_count = graintrace::bench::k_jammed_count;
 
 const System& jammed() {
-  static const System system = [] {
-    System s;
-    if (load(s, GRAINTRACE_BENCH_CACHE)) return s;
-    System c = compact();
-    save(c, GRAINTRACE_BENCH_CACHE);
-    return c;
-  }();
+  static const System system = graintrace::bench::jammed_packing(GRAINTRACE_BENCH_CACHE);
   return system;
 }
 

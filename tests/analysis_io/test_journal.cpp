@@ -144,10 +144,10 @@ TEST(GtJournal, ChunkedReadsMatchOneChunk) {
   }
 }
 
-TEST(io::RowReader, ReadsRowBlocks) {
+TEST(RowReader, ReadsRowBlocks) {
   fixture::write_triax(scratch("rows.h5"), known_journal());
   const io::File f = io::open_checked(scratch("rows.h5").string(), {"graintrace.triax"});
-  const analysis_io::RowReader ids(f.root().open_group("/journal"), "particle_id");
+  const io::RowReader ids(f.root().open_group("/journal"), "particle_id");
   EXPECT_EQ(ids.rows(), 6u);
   EXPECT_EQ(ids.row_size(), 2u);
   std::vector<std::int64_t> block;

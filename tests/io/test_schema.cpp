@@ -59,7 +59,7 @@ TEST(Schema, EveryKindParsesAndListsItsDatasets) {
   for (const auto& name : io::schema_names()) {
     const auto& kind = io::schema(name);
     EXPECT_GT(kind.version, 0) << name;
-    EXPECT_FALSE(kind.datasets.empty()) << name;
+    EXPECT_FALSE(kind.datasets.empty() && kind.groups.empty()) << name;
   }
   EXPECT_NE(std::find(io::schema_names().begin(), io::schema_names().end(), "graintrace.state"), io::schema_names().end());
 }

@@ -263,6 +263,7 @@ void Simulation::build_neighbours() {
   max_drift2_ = 0.0;
   ++rebuild_count_;
   ++rebuilds_since_reorder_;
+  update_pair_constants();
 }
 
 }  // namespace graintrace::dem

@@ -2,6 +2,7 @@
 // the force loop templated on the contact model and on whether events are recorded, the
 // deterministic gather, energy bookkeeping and blow-up detection. The neighbour search lives
 // in neighbour.cpp.
+#include <graintrace/contact/hertz_mindlin_x2.hpp>
 #include <graintrace/contact/registry.hpp>
 #include <graintrace/core/error.hpp>
 #include <graintrace/dem/diagnostics.hpp>
@@ -16,6 +17,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 namespace graintrace::dem {
 
@@ -71,6 +73,25 @@ void Simulation::update_caches() {
     max_radius_ = std::max(max_radius_, p.radius[b]);
     min_radius_ = std::min(min_radius_, p.radius[b]);
     min_mass_ = std::min(min_mass_, p.mass[b]);
+  }
+}
+
+void Simulation::refresh_derived() {
+  update_caches();
+  update_pair_constants();
+}
+
+void Simulation::update_pair_constants() {
+  const ContactStore& s = sys_.contacts;
+  const Particles& p = sys_.particles;
+  pair_constants_.resize(s.size());
+  for (std::size_t pr = 0; pr < s.size(); ++pr) {
+    const auto i = static_cast<std::size_t>(s.first[pr]);
+    const auto j = static_cast<std::size_t>(s.second[pr]);
+    const double ri = p.radius[i];
+    const double rj = p.radius[j];
+    pair_constants_[pr] = {ri * rj / (ri + rj), p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]),
+                           1.0 / std::min(ri, rj)};
   }
 }
 
@@ -277,70 +298,234 @@ void Simulation::compute_forces(double increment_dt) {
   const Vec3* v = p.velocity.data();
   const Vec3* w = p.angular_velocity.data();
   const double* radius = p.radius.data();
-  const double* mass = p.mass.data();
   const std::int64_t* ids = p.id.data();
+
+  const detail::PairConstants* pair_constants = pair_constants_.data();
+  const bool affine = !l.isZero(0.0);
+#if GRAINTRACE_HAVE_X2
+  constexpr bool k_has_x2 = std::is_same_v<Model, contact::HertzMindlinModel>;
+#else
+  constexpr bool k_has_x2 = false;
+#endif
+  const bool use_x2 = k_has_x2 && options_.vector_kernel && sys_.contact_params.normal_damping_ratio == 0.0 &&
+                      sys_.contact_params.tangential_damping_ratio == 0.0;
 
 #pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
   for (std::size_t c = 0; c < chunks; ++c) {
+    using namespace geom;
     detail::PairChunk& acc = pair_chunks_[c];
     acc.reset();
-    const std::size_t end = std::min(np, (c + 1) * detail::k_pair_chunk);
-    for (std::size_t pr = c * detail::k_pair_chunk; pr < end; ++pr) {
-      const std::int32_t i = first[pr];
-      const std::int32_t j = second[pr];
-      const Vec3 branch = x[j] + offsets[image[pr]] - x[i];
-      const double contact_distance = radius[i] + radius[j];
-      const double d2 = branch.squaredNorm();
-      ContactHistory& h = history[pr];
-      if (d2 >= contact_distance * contact_distance) {
-        if (flags[pr] != 0) {
-          if constexpr (Events) {
-            if (flags[pr] & k_touching) {
-              acc.events.push_back({ContactEventKind::broken, event_step, event_time, ids[i], ids[j], normal_force[pr],
-                                    h.normal});
-            }
-          }
-          force[pr].setZero();
-          torque_first[pr].setZero();
-          torque_second[pr].setZero();
-          flags[pr] = 0;
-        }
-        if (h.overlap != 0.0) h.overlap = 0.0;
-        continue;
+    double cs[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};  // this chunk's sum l (x) f, row-major
+
+    // Everything after the model for one touching pair, shared by the scalar and 2-lane paths
+    // (so both give the same bits): torques, stores, the chunk's sums, flags and events.
+    auto finish = [&](std::size_t pr, std::int32_t i, std::int32_t j, const Vec3& branch, double d2, const Vec3& n,
+                      double overlap, const Vec3& f, double fn, double kn, double friction_work, double damping_work,
+                      bool sliding) {
+      const Vec3 n_cross_f = cross3(n, f);
+      force[pr] = f;
+      torque_first[pr] = scale3(-(radius[i] - 0.5 * overlap), n_cross_f);
+      torque_second[pr] = scale3(-(radius[j] - 0.5 * overlap), n_cross_f);
+      normal_force[pr] = fn;
+      for (int a = 0; a < 3; ++a) {
+        cs[3 * a] += branch[a] * f.x();
+        cs[3 * a + 1] += branch[a] * f.y();
+        cs[3 * a + 2] += branch[a] * f.z();
       }
-      const Vec3 centre_velocity = v[j] - v[i] + l * branch;
-      const contact::ContactKinematics kin = contact::make_kinematics(
-          branch, centre_velocity, w[i], w[j], radius[i], radius[j], mass[i], mass[j], increment_dt);
-      const ContactOutput out = Model::evaluate(constants, kin, h);
-      const Vec3 n_cross_f = kin.normal.cross(out.force);
-      force[pr] = out.force;
-      torque_first[pr] = -(radius[i] - 0.5 * kin.overlap) * n_cross_f;
-      torque_second[pr] = -(radius[j] - 0.5 * kin.overlap) * n_cross_f;
-      normal_force[pr] = out.normal_force;
-      acc.contact_sum.noalias() += branch * out.force.transpose();
-      acc.friction_work += out.friction_work;
-      acc.damping_work += out.damping_work;
-      acc.normal_force_sum += out.normal_force;
-      acc.stiffness_sum += out.normal_stiffness * d2;
+      acc.friction_work += friction_work;
+      acc.damping_work += damping_work;
+      acc.normal_force_sum += fn;
+      acc.stiffness_sum += kn * d2;
       acc.touching += 1;
-      const double ratio = kin.overlap / std::min(radius[i], radius[j]);
-      if (!std::isnan(acc.max_ratio) && (std::isnan(ratio) || ratio > acc.max_ratio)) {
+      const double ratio = overlap * pair_constants[pr].inverse_min_radius;
+      if (!(ratio <= acc.max_ratio) && !std::isnan(acc.max_ratio)) {  // larger, or the first NaN
         acc.max_ratio = ratio;
         acc.max_pair = static_cast<std::int64_t>(pr);
       }
-      std::uint8_t new_flags = k_touching | (out.sliding ? k_sliding : 0);
+      std::uint8_t new_flags = k_touching | (sliding ? k_sliding : 0);
       if constexpr (Events) {
-        const bool strong = out.normal_force > strong_threshold;
+        const bool strong = fn > strong_threshold;
         if (strong) new_flags |= k_strong;
         if (!(flags[pr] & k_touching)) {
-          acc.events.push_back(
-              {ContactEventKind::created, event_step, event_time, ids[i], ids[j], out.normal_force, kin.normal});
+          acc.events.push_back({ContactEventKind::created, event_step, event_time, ids[i], ids[j], fn, n});
         } else if (strong != ((flags[pr] & k_strong) != 0)) {
           acc.events.push_back({strong ? ContactEventKind::became_strong : ContactEventKind::became_weak, event_step,
-                                event_time, ids[i], ids[j], out.normal_force, kin.normal});
+                                event_time, ids[i], ids[j], fn, n});
         }
       }
       flags[pr] = new_flags;
+    };
+
+    const std::size_t begin = c * detail::k_pair_chunk;
+    const std::size_t end = std::min(np, (c + 1) * detail::k_pair_chunk);
+
+    // A listed pair that is not touching: clear its force, flags and overlap (event: broken).
+    auto separate = [&](std::size_t pr, std::int32_t i, std::int32_t j, auto&& emit) {
+      if (flags[pr] != 0) {
+        if constexpr (Events) {
+          if (flags[pr] & k_touching) {
+            emit(pr, ContactEvent{ContactEventKind::broken, event_step, event_time, ids[i], ids[j], normal_force[pr],
+                                  history[pr].normal});
+          }
+        }
+        force[pr].setZero();
+        torque_first[pr].setZero();
+        torque_second[pr].setZero();
+        flags[pr] = 0;
+        history[pr].overlap = 0.0;
+      } else if (history[pr].overlap != 0.0) {
+        history[pr].overlap = 0.0;
+      }
+    };
+
+#if GRAINTRACE_HAVE_X2
+    if (use_x2) {
+      namespace x2 = contact::x2;
+      // Pass 1: distance test; touching pairs go to a compact list with their branch vectors.
+      acc.touching_pairs.resize(end - begin + 1);
+      acc.branch_x.resize(end - begin + 1);
+      acc.branch_y.resize(end - begin + 1);
+      acc.branch_z.resize(end - begin + 1);
+      acc.distance2.resize(end - begin + 1);
+      if constexpr (Events) acc.tagged_events.clear();
+      auto tag = [&](std::size_t pr, const ContactEvent& e) { acc.tagged_events.emplace_back(pr, e); };
+      std::size_t count = 0;
+      for (std::size_t pr = begin; pr < end; ++pr) {
+        const std::int32_t i = first[pr];
+        const std::int32_t j = second[pr];
+        const Vec3 branch = sub3(add3(x[j], offsets[image[pr]]), x[i]);
+        const double contact_distance = radius[i] + radius[j];
+        const double d2 = norm2(branch);
+        if (d2 >= contact_distance * contact_distance) {
+          separate(pr, i, j, tag);
+          continue;
+        }
+        acc.touching_pairs[count] = static_cast<std::int32_t>(pr);
+        acc.branch_x[count] = branch.x();
+        acc.branch_y[count] = branch.y();
+        acc.branch_z[count] = branch.z();
+        acc.distance2[count] = d2;
+        ++count;
+      }
+      const std::size_t pass1_events = Events ? acc.tagged_events.size() : 0;
+      // Pass 2: two touching pairs per step (an odd last one runs in both lanes).
+      for (std::size_t k = 0; k < count; k += 2) {
+        const int lanes = k + 1 < count ? 2 : 1;
+        const std::size_t k1 = k + static_cast<std::size_t>(lanes - 1);
+        const auto pr0 = static_cast<std::size_t>(acc.touching_pairs[k]);
+        const auto pr1 = static_cast<std::size_t>(acc.touching_pairs[k1]);
+        const std::int32_t i0 = first[pr0], i1 = first[pr1];
+        const std::int32_t j0 = second[pr0], j1 = second[pr1];
+        const ContactHistory& h0 = history[pr0];
+        const ContactHistory& h1 = history[pr1];
+        x2::PairInput in;
+        in.branch = {x2::v2d{acc.branch_x[k], acc.branch_x[k1]}, x2::v2d{acc.branch_y[k], acc.branch_y[k1]},
+                     x2::v2d{acc.branch_z[k], acc.branch_z[k1]}};
+        const x2::v2d d2 = x2::v2d{acc.distance2[k], acc.distance2[k1]};
+        in.distance = x2::sqrt2(d2);
+        in.centre_velocity = x2::sub(x2::load(v[j0], v[j1]), x2::load(v[i0], v[i1]));
+        if (affine) {
+          const x2::V3& b = in.branch;
+          in.centre_velocity = x2::add(in.centre_velocity, x2::V3{l(0, 0) * b.x + l(0, 1) * b.y + l(0, 2) * b.z,
+                                                                  l(1, 0) * b.x + l(1, 1) * b.y + l(1, 2) * b.z,
+                                                                  l(2, 0) * b.x + l(2, 1) * b.y + l(2, 2) * b.z});
+        }
+        in.omega_first = x2::load(w[i0], w[i1]);
+        in.omega_second = x2::load(w[j0], w[j1]);
+        in.radius_first = x2::v2d{radius[i0], radius[i1]};
+        in.radius_second = x2::v2d{radius[j0], radius[j1]};
+        in.effective_radius = x2::v2d{pair_constants[pr0].effective_radius, pair_constants[pr1].effective_radius};
+        in.tangential_force = x2::load(h0.tangential_force, h1.tangential_force);
+        in.previous_normal = x2::load(h0.normal, h1.normal);
+        in.previous_overlap = x2::v2d{h0.overlap, h1.overlap};
+        if constexpr (k_has_x2) {
+          const x2::PairResult r = x2::hertz_mindlin(constants, in, increment_dt);
+          const x2::V3 n_cross_f = x2::cross(r.normal, r.force);
+          const x2::V3 tf = x2::scale(-(in.radius_first - 0.5 * r.overlap), n_cross_f);
+          const x2::V3 ts = x2::scale(-(in.radius_second - 0.5 * r.overlap), n_cross_f);
+          const x2::v2d stiffness_d2 = r.normal_stiffness * d2;
+          const x2::v2d ratio = r.overlap * x2::v2d{pair_constants[pr0].inverse_min_radius,
+                                                    pair_constants[pr1].inverse_min_radius};
+          for (int q = 0; q < lanes; ++q) {
+            const std::size_t pr = q == 0 ? pr0 : pr1;
+            const std::size_t kq = q == 0 ? k : k1;
+            ContactHistory& h = history[pr];
+            h.tangential_force = x2::lane(r.tangential_force, q);
+            h.normal = x2::lane(r.normal, q);
+            h.overlap = r.overlap[q];
+            force[pr] = x2::lane(r.force, q);
+            torque_first[pr] = x2::lane(tf, q);
+            torque_second[pr] = x2::lane(ts, q);
+            const double fn = r.normal_force[q];
+            normal_force[pr] = fn;
+            const double f[3] = {r.force.x[q], r.force.y[q], r.force.z[q]};
+            const double b[3] = {acc.branch_x[kq], acc.branch_y[kq], acc.branch_z[kq]};
+            for (int a = 0; a < 3; ++a) {
+              cs[3 * a] += b[a] * f[0];
+              cs[3 * a + 1] += b[a] * f[1];
+              cs[3 * a + 2] += b[a] * f[2];
+            }
+            acc.friction_work += r.friction_work[q];
+            acc.damping_work += 0.0;
+            acc.normal_force_sum += fn;
+            acc.stiffness_sum += stiffness_d2[q];
+            acc.touching += 1;
+            if (!(ratio[q] <= acc.max_ratio) && !std::isnan(acc.max_ratio)) {
+              acc.max_ratio = ratio[q];
+              acc.max_pair = static_cast<std::int64_t>(pr);
+            }
+            std::uint8_t new_flags = k_touching | (r.sliding[q] != 0 ? k_sliding : 0);
+            if constexpr (Events) {
+              const bool strong = fn > strong_threshold;
+              if (strong) new_flags |= k_strong;
+              if (!(flags[pr] & k_touching)) {
+                tag(pr, {ContactEventKind::created, event_step, event_time, ids[first[pr]], ids[second[pr]], fn,
+                         h.normal});
+              } else if (strong != ((flags[pr] & k_strong) != 0)) {
+                tag(pr, {strong ? ContactEventKind::became_strong : ContactEventKind::became_weak, event_step,
+                         event_time, ids[first[pr]], ids[second[pr]], fn, h.normal});
+              }
+            }
+            flags[pr] = new_flags;
+          }
+        }
+      }
+      if constexpr (Events) {
+        auto& te = acc.tagged_events;
+        std::inplace_merge(te.begin(), te.begin() + static_cast<std::ptrdiff_t>(pass1_events), te.end(),
+                           [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (const auto& [pr, e] : te) acc.events.push_back(e);
+      }
+    } else
+#endif
+    {
+      auto emit = [&](std::size_t, const ContactEvent& e) { acc.events.push_back(e); };
+      for (std::size_t pr = begin; pr < end; ++pr) {
+        const std::int32_t i = first[pr];
+        const std::int32_t j = second[pr];
+        const Vec3 branch = sub3(add3(x[j], offsets[image[pr]]), x[i]);
+        const double ri = radius[i];
+        const double rj = radius[j];
+        const double contact_distance = ri + rj;
+        const double d2 = norm2(branch);
+        if (d2 >= contact_distance * contact_distance) {
+          separate(pr, i, j, emit);
+          continue;
+        }
+        Vec3 centre_velocity = sub3(v[j], v[i]);
+        if (affine) centre_velocity = add3(centre_velocity, mul3(l, branch));
+        ContactHistory& h = history[pr];
+        const detail::PairConstants& pc = pair_constants[pr];
+        const contact::ContactKinematics kin =
+            contact::make_pair_kinematics(branch, std::sqrt(d2), centre_velocity, w[i], w[j], ri, rj,
+                                          pc.effective_radius, pc.effective_mass, increment_dt);
+        const ContactOutput out = Model::evaluate(constants, kin, h);
+        finish(pr, i, j, branch, d2, kin.normal, kin.overlap, out.force, out.normal_force, out.normal_stiffness,
+               out.friction_work, out.damping_work, out.sliding);
+      }
+    }
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) acc.contact_sum(a, b) = cs[3 * a + b];
     }
   }
 

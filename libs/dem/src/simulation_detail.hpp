@@ -8,12 +8,20 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace graintrace::dem::detail {
 
 inline constexpr std::size_t k_pair_chunk = 1024;  ///< pairs per reduction chunk
 inline constexpr std::size_t k_body_chunk = 512;   ///< bodies per reduction chunk
+
+/// Constants of a listed pair, computed at each neighbour build from the bodies' radii and masses.
+struct PairConstants {
+  double effective_radius;    ///< R* = r1 r2 / (r1 + r2), m
+  double effective_mass;      ///< m* = m1 m2 / (m1 + m2), kg
+  double inverse_min_radius;  ///< 1 / min(r1, r2), 1/m (overlap ratio for blow-up detection)
+};
 
 /// Partial sums of the force loop over one chunk of pairs.
 struct PairChunk {
@@ -26,6 +34,11 @@ struct PairChunk {
   double max_ratio;                ///< largest overlap / smaller radius
   std::int64_t max_pair;           ///< the pair holding it
   std::vector<ContactEvent> events;///< events of this chunk, in pair order
+  // Scratch of the 2-lane path: the chunk's touching pairs with their branch vectors, and
+  // events tagged by pair (the two passes emit them out of pair order; merged at the end).
+  std::vector<std::int32_t> touching_pairs;
+  std::vector<double> branch_x, branch_y, branch_z, distance2;
+  std::vector<std::pair<std::size_t, ContactEvent>> tagged_events;
   void reset() {
     contact_sum.setZero();
     friction_work = 0.0;

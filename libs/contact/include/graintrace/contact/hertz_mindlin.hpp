@@ -47,7 +47,7 @@ struct HertzMindlinModel {
   [[nodiscard]] static ContactOutput evaluate(const Constants& c, const ContactKinematics& k, ContactHistory& history) {
     detail::carry_history(k, history);
     if (history.overlap > 0.0 && k.overlap < history.overlap) {
-      history.tangential_force *= std::sqrt(k.overlap / history.overlap);  // k_t ratio a_new / a_old
+      history.tangential_force = geom::scale3(std::sqrt(k.overlap / history.overlap), history.tangential_force);  // a_new / a_old
     }
     const double a = std::sqrt(k.effective_radius * k.overlap);   // contact radius, m
     const double fn = 4.0 / 3.0 * c.effective_young * a * k.overlap;

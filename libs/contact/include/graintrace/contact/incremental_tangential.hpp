@@ -20,21 +20,22 @@ namespace graintrace::contact::detail {
 inline void tangential_step(const ContactKinematics& k, ContactHistory& history, double normal_force,
                             double normal_stiffness, double tangential_stiffness, double friction,
                             double normal_damping_ratio, double tangential_damping_ratio, ContactOutput& out) {
+  using namespace geom;
   const Vec3& n = k.normal;
-  const double vn = k.relative_velocity.dot(n);
-  const Vec3 vt = k.relative_velocity - vn * n;
+  const double vn = dot3(k.relative_velocity, n);
+  const Vec3 vt = axpy3(k.relative_velocity, -vn, n);
 
   // Elastic tangential trial force: the force on second opposes second's slip relative to first.
-  Vec3 ft = history.tangential_force - (tangential_stiffness * k.time_step) * vt;
+  Vec3 ft = axpy3(history.tangential_force, -(tangential_stiffness * k.time_step), vt);
   const double cap = friction * normal_force;
-  const double ft2 = ft.squaredNorm();
+  const double ft2 = norm2(ft);
   out.sliding = false;
   out.friction_work = 0.0;
   if (ft2 > cap * cap) {
     const double ft_norm = std::sqrt(ft2);
     const double scale = cap / ft_norm;
     out.friction_work = cap * (ft_norm - cap) / tangential_stiffness;  // mu f_n times the slip distance
-    ft *= scale;
+    ft = scale3(scale, ft);
     out.sliding = true;
   }
   history.tangential_force = ft;
@@ -50,12 +51,12 @@ inline void tangential_step(const ContactKinematics& k, ContactHistory& history,
   }
   if (tangential_damping_ratio > 0.0 && !out.sliding) {
     const double ct = viscous_coefficient(tangential_damping_ratio, k.effective_mass, tangential_stiffness);
-    ft_total -= ct * vt;
-    out.damping_work += ct * vt.squaredNorm() * k.time_step;
+    ft_total = axpy3(ft_total, -ct, vt);
+    out.damping_work += ct * norm2(vt) * k.time_step;
   }
   out.normal_force = normal_force;
   out.normal_stiffness = normal_stiffness;
-  out.force = fn_total * n + ft_total;
+  out.force = axpy3(ft_total, fn_total, n);
 }
 
 /// Start or continue a contact: zero state on first touch, else carry it with the plane.

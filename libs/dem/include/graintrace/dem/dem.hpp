@@ -1,5 +1,7 @@
-// Convenience header for graintrace::dem: System, Simulation, servos, diagnostics, events.
+// Convenience header for graintrace::dem: System, Simulation, servos, diagnostics, events,
+// checkpoints.
 #pragma once
+#include <graintrace/dem/checkpoint.hpp>
 #include <graintrace/dem/diagnostics.hpp>
 #include <graintrace/dem/events.hpp>
 #include <graintrace/dem/packing.hpp>

@@ -18,6 +18,8 @@ namespace graintrace::dem {
 namespace detail {
 struct PairChunk;
 struct BodyChunk;
+struct PairConstants;
+struct CheckpointAccess;  ///< capture / restore (checkpoint.hpp)
 }  // namespace detail
 
 struct SimulationOptions {
@@ -32,6 +34,7 @@ struct SimulationOptions {
   double runaway_energy_factor = 10.0;///< blow-up: kinetic energy above this x (initial energy + boundary work), 1
   int check_interval = 100;           ///< steps between NaN / runaway scans
   double strong_force_ratio = 1.0;    ///< events: strong when f_n > ratio x the mean normal force, 1
+  bool vector_kernel = true;          ///< two contacts per SIMD step where the model has that form (same bits)
 };
 
 /// Wall-clock split of the kernel's work, s (printed at the end of long stages).
@@ -95,6 +98,8 @@ class Simulation {
   [[nodiscard]] int threads() const { return threads_; }
 
  private:
+  friend struct detail::CheckpointAccess;
+
   template <class Model, bool Events>
   void run(std::int64_t count);
   template <class Model, bool Events>
@@ -105,6 +110,10 @@ class Simulation {
   void gather_kick(double half_dt);
   void check_health(bool full_scan);
   void update_caches();
+  /// Recompute every cache derived from the System (after restore from a KernelImage).
+  void refresh_derived();
+  /// Per-pair R*, m*, 1/min(r) for the current pair list and rows.
+  void update_pair_constants();
   [[nodiscard]] bool needs_rebuild() const;
 
   System& sys_;
@@ -144,6 +153,7 @@ class Simulation {
   double step_damping_work_ = 0.0;
   double step_local_damping_work_ = 0.0;
 
+  std::vector<detail::PairConstants> pair_constants_;  ///< per listed pair, refreshed at each build
   std::vector<detail::PairChunk> pair_chunks_;  ///< per-chunk partial sums of the force loop
   std::vector<detail::BodyChunk> body_chunks_;  ///< per-chunk partial sums of the body loops
   std::vector<ContactEvent> events_;

@@ -1,0 +1,82 @@
+#include "graintrace/stages/checkpoint_io.hpp"
+
+#include <graintrace/core/error.hpp>
+#include <graintrace/core/sha256.hpp>
+#include <graintrace/io/atomic.hpp>
+#include <graintrace/io/provenance.hpp>
+#include <graintrace/io/schema.hpp>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+
+namespace graintrace::stages {
+
+namespace {
+std::string dataset_name(std::string entry) {
+  std::replace(entry.begin(), entry.end(), '/', '.');
+  return entry;
+}
+std::string entry_name(std::string dataset) {
+  std::replace(dataset.begin(), dataset.end(), '.', '/');
+  return dataset;
+}
+}  // namespace
+
+std::filesystem::path checkpoint_path(const std::filesystem::path& output) {
+  return output.parent_path() / (output.filename().string() + ".checkpoint");
+}
+
+std::string resume_key(const Provenance& provenance) {
+  Sha256 hash;
+  hash.update(provenance.program + "\n" + provenance.version + "\n" + provenance.parameters);
+  for (const auto& [path, sha] : provenance.inputs) hash.update(sha + "\n");
+  return hash.hex();
+}
+
+void write_checkpoint(const std::filesystem::path& path, const dem::KernelImage& image, const std::string& key,
+                      std::int64_t next_snapshot, const Provenance& provenance,
+                      const std::function<void(const io::Group&)>& write_records) {
+  io::AtomicOutput output(path);
+  {
+    io::File file = io::File::create(output.temp_path());
+    const io::Group root = file.root();
+    io::stamp(root, io::schema("graintrace.checkpoint"), provenance.program, provenance.version);
+    const io::Group kernel = root.create_group("kernel");
+    const io::Group reals = kernel.create_group("real");
+    for (const auto& [name, values] : image.reals) reals.write(dataset_name(name), values, {values.size()}, "");
+    const io::Group integers = kernel.create_group("integer");
+    for (const auto& [name, values] : image.integers) integers.write(dataset_name(name), values, {values.size()}, "");
+    write_records(root.create_group("records"));
+    const io::Group stage = root.create_group("stage");
+    stage.set_attribute("resume_key", key);
+    const auto step = image.integers.find("system/step");
+    stage.set_attribute("step", step != image.integers.end() && !step->second.empty() ? step->second[0] : std::int64_t{-1});
+    stage.set_attribute("next_snapshot", next_snapshot);
+    io::write_provenance(root, provenance, 0.0);
+    file.close();
+  }
+  output.commit();
+}
+
+std::optional<Checkpoint> read_checkpoint(const std::filesystem::path& path, const std::string& key,
+                                          const std::function<void(const io::Group&)>& read_records) {
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  const io::File file = io::open_checked(path.string(), {"graintrace.checkpoint"});
+  const io::Group root = file.root();
+  const io::Group stage = root.open_group("stage");
+  if (stage.string_attribute("resume_key") != key) {
+    spdlog::warn("{}: checkpoint of another run (parameters, inputs or program differ); starting afresh", path.string());
+    return std::nullopt;
+  }
+  Checkpoint checkpoint;
+  checkpoint.step = stage.integer_attribute("step");
+  checkpoint.next_snapshot = stage.integer_attribute("next_snapshot");
+  const io::Group reals = root.open_group("kernel/real");
+  for (const auto& name : reals.children()) checkpoint.image.reals[entry_name(name)] = reals.read<double>(name);
+  const io::Group integers = root.open_group("kernel/integer");
+  for (const auto& name : integers.children()) checkpoint.image.integers[entry_name(name)] = integers.read<std::int64_t>(name);
+  read_records(root.open_group("records"));
+  return checkpoint;
+}
+
+}  // namespace graintrace::stages
