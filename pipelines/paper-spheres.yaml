@@ -43,3 +43,11 @@ stages:
     program: gt-graph
     inputs: [triax]
     outputs: [graph.h5]
+  report:
+    program: gt-report
+    inputs: [compact, triax, journal, kinematics, graph]
+    outputs: [index.html]
+  paraview:
+    program: gt-xdmf
+    inputs: [triax]
+    outputs: [triax.xdmf]
