@@ -18,14 +18,6 @@ namespace graintrace {
 
 namespace {
 
-std::string utc_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm parts{};
-  gmtime_r(&now, &parts);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &parts);
-  return buffer;
-}
 
 std::string host_name() {
   char buffer[256] = {};
@@ -41,6 +33,15 @@ void print_error(const std::string& program, const std::string& message) {
 }
 
 }  // namespace
+
+std::string utc_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm parts{};
+  gmtime_r(&now, &parts);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &parts);
+  return buffer;
+}
 
 int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void(AppContext&)>& body) {
   CLI::App cli(spec.summary, spec.name);

@@ -1,20 +1,8 @@
 #include "graintrace/io/provenance.hpp"
 
-#include <chrono>
-#include <ctime>
 
 namespace graintrace::io {
 
-namespace {
-std::string utc_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm parts{};
-  gmtime_r(&now, &parts);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &parts);
-  return buffer;
-}
-}  // namespace
 
 void write_provenance(const Group& root, const Provenance& provenance, double wall_seconds) {
   const Group group = root.create_group("provenance");

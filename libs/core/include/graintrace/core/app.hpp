@@ -53,6 +53,9 @@ struct AppContext {
   Provenance provenance;                           ///< to be written into every output
 };
 
+/// The current time as ISO 8601 UTC ("2026-12-14T21:08:49Z").
+[[nodiscard]] std::string utc_now();
+
 /// Parses argv, runs `body`, and returns the exit code; never throws.
 int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void(AppContext&)>& body);
 
