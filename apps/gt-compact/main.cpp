@@ -8,6 +8,8 @@
 #include <graintrace/dem/diagnostics.hpp>
 #include <graintrace/dem/servo.hpp>
 #include <graintrace/dem/simulation.hpp>
+#include <graintrace/dem/checkpoint.hpp>
+#include <graintrace/stages/checkpoint_io.hpp>
 #include <graintrace/stages/run_loop.hpp>
 #include <graintrace/stages/stage_params.hpp>
 #include <graintrace/stages/state_io.hpp>
@@ -34,7 +36,8 @@ int main(int argc, char** argv) {
       .real("max_strain_rate", 100.0, "s-1", "servo: bound on |L_ii| (fast while the packing is a gas)")
       .integer("check_interval", 2000, "", "steps between convergence checks and progress lines")
       .integer("max_steps", 20000000, "", "give up (exit 3) after this many steps without converging")
-      .integer("steps", 1000, "", "fixed mode: steps to run");
+      .integer("steps", 1000, "", "fixed mode: steps to run")
+      .real("checkpoint_minutes", 10.0, "min", "wall time between checkpoints (OUTPUT.checkpoint; 0: none)");
   return run_app(argc, argv, spec, [](AppContext& context) {
     const auto start = std::chrono::steady_clock::now();
     const Params& params = context.params;
@@ -63,14 +66,32 @@ int main(int argc, char** argv) {
       system.cell.set_velocity_gradient(geom::Mat3::Zero());
     }
     const std::int64_t first_step = system.step;
+    // Resume from a checkpoint of this very run; write one every checkpoint_minutes.
+    const double checkpoint_minutes = params.real("checkpoint_minutes");
+    if (!(checkpoint_minutes >= 0)) throw bad_input("key 'checkpoint_minutes': must not be negative");
+    const auto checkpoint_file = stages::checkpoint_path(context.output);
+    const std::string key = stages::resume_key(context.provenance);
+    if (const auto checkpoint = stages::read_checkpoint(checkpoint_file, key, [](const io::Group&) {})) {
+      dem::restore(simulation, checkpoint->image);
+      spdlog::info("resumed from {} at step {}", checkpoint_file.string(), system.step);
+    }
+    auto last_checkpoint = std::chrono::steady_clock::now();
+    auto maybe_checkpoint = [&] {
+      if (checkpoint_minutes == 0 ||
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() < 60 * checkpoint_minutes)
+        return;
+      stages::write_checkpoint(checkpoint_file, dem::capture(simulation), key, 0, context.provenance, [](const io::Group&) {});
+      last_checkpoint = std::chrono::steady_clock::now();
+    };
     stages::Progress progress("compact", mode == "servo" ? max_steps : params.integer("steps"));
     dem::Diagnostics d;
     bool converged = mode == "fixed";
     if (mode == "fixed") {
-      for (std::int64_t done = 0; done < params.integer("steps");) {
+      for (std::int64_t done = system.step - first_step; done < params.integer("steps");) {
         const std::int64_t n = std::min(check_interval, params.integer("steps") - done);
         simulation.step(n);
         done += n;
+        maybe_checkpoint();
         d = dem::compute_diagnostics(system);
         progress.update(done, fmt::format("p {:.4g} Pa, Ek {:.3g} J", d.pressure,
                                           d.translational_kinetic_energy + d.rotational_kinetic_energy));
@@ -78,6 +99,7 @@ int main(int argc, char** argv) {
     } else {
       while (system.step - first_step < max_steps) {
         simulation.step(check_interval);
+        maybe_checkpoint();
         d = dem::compute_diagnostics(system);
         const double error = std::abs(d.pressure - target) / target;
         progress.update(system.step - first_step,
@@ -106,6 +128,8 @@ int main(int argc, char** argv) {
                  d.unbalanced_force_ratio, d.kinetic_to_elastic, system.step - first_step);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stages::write_state_file(context.output, system, system.cell.lattice(), "compact", context.provenance, wall);
+    std::error_code ignored;
+    std::filesystem::remove(checkpoint_file, ignored);
     stages::log_timing(simulation, system.particles.size(), system.step - first_step, wall);
   });
 }

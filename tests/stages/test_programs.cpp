@@ -120,36 +120,53 @@ TEST(Programs, TriaxRefusesAPackingAndBadParameters) {
   EXPECT_FALSE(fs::exists(work_dir() / "never.h5"));
 }
 
-TEST(Programs, KilledTriaxResumesFromItsCheckpointBitForBit) {
-  // Run A uninterrupted; run B checkpointing every ~0.1 s, killed with SIGKILL once a
-  // checkpoint exists, then run again with the same command. Every dataset and attribute of
-  // the outputs must be equal (h5diff exact comparison), the run-varying /provenance aside.
-  const std::string state = compacted();
-  const std::string args = " -i " + state + " --threads 1 --set final_strain=0.01 --set 'snapshot_strains=[0.0, 0.005]'";
-  ASSERT_EQ(run("gt-triax" + args + " -o a.h5 --set checkpoint_minutes=0").exit_code, 0);
+namespace {
+// Runs `program` with `args` uninterrupted into a.h5, then into b.h5 checkpointing every
+// ~0.1 s, killed with SIGKILL once a checkpoint exists, then again with the same command.
+// Every dataset and attribute must be equal (h5diff's exact comparison), /provenance aside.
+void expect_resume_bit_for_bit(const std::string& program, const std::vector<std::string>& args) {
+  std::string joined;
+  for (const auto& a : args) joined += " '" + a + "'";
+  ASSERT_EQ(run(program + joined + " -o a.h5 --set checkpoint_minutes=0").exit_code, 0);
   const auto checkpoint = work_dir() / "b.h5.checkpoint";
   fs::remove(checkpoint);
+  fs::remove(work_dir() / "b.h5");
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
     fs::current_path(work_dir());
-    const std::string program = std::string(GT_BIN_DIR) + "/gt-triax";
-    execl(program.c_str(), program.c_str(), "-i", state.c_str(), "--threads", "1", "--set", "final_strain=0.01", "--set",
-          "snapshot_strains=[0.0, 0.005]", "--set", "checkpoint_minutes=0.002", "--log-level", "off", "-o", "b.h5",
-          static_cast<char*>(nullptr));
+    const std::string path = std::string(GT_BIN_DIR) + "/" + program;
+    std::vector<std::string> argv_text = {path};
+    argv_text.insert(argv_text.end(), args.begin(), args.end());
+    for (const char* extra : {"--set", "checkpoint_minutes=0.002", "--log-level", "off", "-o", "b.h5"}) argv_text.emplace_back(extra);
+    std::vector<char*> argv;
+    for (auto& a : argv_text) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(path.c_str(), argv.data());
     _exit(127);
   }
   for (int k = 0; k < 3000 && !fs::exists(checkpoint); ++k) usleep(5000);
   kill(child, SIGKILL);
   int status = 0;
   waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  ASSERT_TRUE(WIFSIGNALED(status)) << program << " finished before it could be killed";
   ASSERT_TRUE(fs::exists(checkpoint));
   EXPECT_FALSE(fs::exists(work_dir() / "b.h5")) << "a killed run must not leave a finished-looking output";
-  const Result resumed = run("gt-triax" + args + " -o b.h5 --set checkpoint_minutes=0.002");
+  const Result resumed = run(program + joined + " -o b.h5 --set checkpoint_minutes=0.002");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_FALSE(fs::exists(checkpoint)) << "the checkpoint is removed once the output is complete";
   const std::string diff = "h5diff --exclude-path /provenance " + (work_dir() / "a.h5").string() + " " +
                            (work_dir() / "b.h5").string() + " > /dev/null";
-  EXPECT_EQ(std::system(diff.c_str()), 0) << "resumed output differs from the uninterrupted one";
+  EXPECT_EQ(std::system(diff.c_str()), 0) << program << ": resumed output differs from the uninterrupted one";
+}
+}  // namespace
+
+TEST(Programs, KilledTriaxResumesFromItsCheckpointBitForBit) {
+  expect_resume_bit_for_bit("gt-triax", {"-i", compacted(), "--threads", "1", "--set", "final_strain=0.01", "--set",
+                                         "snapshot_strains=[0.0, 0.005]"});
+}
+
+TEST(Programs, KilledCompactionResumesFromItsCheckpointBitForBit) {
+  ASSERT_EQ(run("gt-pack --set count=150 --set solid_fraction=0.45 -o p150r.h5").exit_code, 0);
+  expect_resume_bit_for_bit("gt-compact", {"-i", "p150r.h5", "--threads", "1"});
 }
