@@ -15,12 +15,23 @@ description: >
   contacts touching at the start of loading. /snapshots/<name>: the particles and contacts at
   a listed strain (attribute `strain`) with everything needed for kinematic increments
   between two snapshots a small strain step apart (names "<k>a" and "<k>b").
+  /tracks (optional, absent with track_count 0): the lives of single contacts (the paper's
+  Figs. 5 and 6). Of the contacts created while -eps11 lay in `window`, the `track_count`
+  longest-lived (by ended_strain - created_strain), longest first as /tracks/0, /tracks/1, ...
+  Each is sampled every `interval` steps from the first sample that found it touching
+  (created_*) to the first that found it apart (ended_*), or to the end of loading
+  (censored 1: still touching). Strains here are -eps11 (positive in compression). Index 0
+  of the [S, 2, ...] datasets is the first particle (smaller id), 1 the second. position
+  holds the centres unwrapped across the periodic boundary (the second as the first plus the
+  branch vector); displacement_increment and rotation_increment are the changes since the
+  previous sample (zero at the first), the rotation as the vector of q q_prev^-1.
 dimensions:
   T: series samples
   E: journal events
   I: contacts at the start of loading
   P*: particles in a snapshot
   Q*: contacts in a snapshot
+  S*: samples of a contact track
 groups:
   /series:
     attributes:
@@ -36,6 +47,23 @@ groups:
       strain: {type: float64}
       step: {type: int64}
       time: {type: float64}
+  /tracks:
+    required: false
+    attributes:
+      count: {type: int64}
+      track_count: {type: int64}
+      interval: {type: int64}
+      window: {type: float64, shape: [2]}
+  /tracks/*:
+    required: false
+    attributes:
+      particle_id: {type: int64, shape: [2]}
+      radius: {type: float64, shape: [2]}
+      created_step: {type: int64}
+      created_strain: {type: float64}
+      ended_step: {type: int64}
+      ended_strain: {type: float64}
+      censored: {type: int64}
 datasets:
   /series/step: {dtype: int64, shape: [T], unit: ""}
   /series/time: {dtype: float64, shape: [T], unit: s}
@@ -85,3 +113,17 @@ datasets:
   /snapshots/*/contact_tangential_force: {dtype: float64, shape: [Q*, 3], unit: N}
   /snapshots/*/contact_tangential_displacement: {dtype: float64, shape: [Q*, 3], unit: m}
   /snapshots/*/contact_sliding: {dtype: uint8, shape: [Q*], unit: ""}
+  /tracks/*/step: {dtype: int64, shape: [S*], unit: "", required: false}
+  /tracks/*/strain: {dtype: float64, shape: [S*], unit: "1", required: false, description: "-eps11"}
+  /tracks/*/contact_point: {dtype: float64, shape: [S*, 3], unit: m, required: false, description: "world frame, beside the unwrapped first centre"}
+  /tracks/*/body_point: {dtype: float64, shape: [S*, 2, 3], unit: m, required: false, description: "contact point - centre, rotated into each particle's body frame"}
+  /tracks/*/normal: {dtype: float64, shape: [S*, 3], unit: "1", required: false, description: "unit normal, first to second"}
+  /tracks/*/overlap: {dtype: float64, shape: [S*], unit: m, required: false}
+  /tracks/*/contact_radius: {dtype: float64, shape: [S*], unit: m, required: false, description: "patch radius sqrt(R* overlap), R* = R1 R2 / (R1 + R2)"}
+  /tracks/*/normal_force: {dtype: float64, shape: [S*], unit: N, required: false}
+  /tracks/*/tangential_force: {dtype: float64, shape: [S*, 3], unit: N, required: false, description: "elastic tangential force on the second"}
+  /tracks/*/sliding: {dtype: uint8, shape: [S*], unit: "", required: false}
+  /tracks/*/position: {dtype: float64, shape: [S*, 2, 3], unit: m, required: false, description: "centres, unwrapped"}
+  /tracks/*/orientation: {dtype: float64, shape: [S*, 2, 4], unit: "1", required: false, description: "w, x, y, z; body to world"}
+  /tracks/*/displacement_increment: {dtype: float64, shape: [S*, 2, 3], unit: m, required: false}
+  /tracks/*/rotation_increment: {dtype: float64, shape: [S*, 2, 3], unit: rad, required: false}

@@ -16,6 +16,7 @@
 #include <graintrace/stages/run_loop.hpp>
 #include <graintrace/stages/stage_params.hpp>
 #include <graintrace/stages/state_io.hpp>
+#include <graintrace/stages/tracks.hpp>
 #include <graintrace/stages/triax_records.hpp>
 #include <spdlog/spdlog.h>
 
@@ -67,6 +68,9 @@ int main(int argc, char** argv) {
       .real_list("snapshot_strains", {0.0, 0.0001, 0.001, 0.01, 0.02, 0.04, 0.06, 0.1, 0.2, 0.3, 0.4}, "1",
                  "-eps11 at which snapshot pairs are taken")
       .real("snapshot_increment", 1.0e-5, "1", "-eps11 between the two snapshots of a pair")
+      .real_list("track_window", {0.01, 0.011}, "1", "-eps11 [begin, end]: contacts created in it are tracked")
+      .integer("track_count", 20, "", "contact tracks kept: the longest-lived of those created in the window (0: off)")
+      .integer("track_interval", 100, "", "steps between contact track samples")
       .integer("steps", 1000, "", "fixed mode: steps to run")
       .real("checkpoint_minutes", 10.0, "min", "wall time between checkpoints (OUTPUT.checkpoint; 0: none)");
   return run_app(argc, argv, spec, [](AppContext& context) {
@@ -111,6 +115,10 @@ int main(int argc, char** argv) {
     const auto strong_check = params.integer("strong_check_interval");
     stages::Journal journal(system, reference, params.real("strong_force_ratio"), strong_check);
     stages::Snapshots snapshots;
+    const std::vector<double> track_window = params.real_list("track_window");
+    if (track_window.size() != 2) throw bad_input("key 'track_window': expected [begin, end]");
+    stages::Tracks tracks(system, {track_window[0], track_window[1]}, params.integer("track_count"),
+                          params.integer("track_interval"));
     simulation.set_observer(&journal);
     const double expected_steps = final_strain / rate / simulation.time_step();
     spdlog::info("{} particles, D50 {:.4g} m, axial rate {:.4g} s-1, dt {:.4g} s: about {:.3g} steps to -eps11 = {}",
@@ -140,6 +148,7 @@ int main(int argc, char** argv) {
           series.read(records);
           journal.read(records);
           snapshots.read(records);
+          tracks.read_checkpoint(records);
         })) {
       dem::restore(simulation, checkpoint->image);
       next_due = static_cast<std::size_t>(checkpoint->next_snapshot);
@@ -154,6 +163,7 @@ int main(int argc, char** argv) {
                                  series.write(records);
                                  journal.write(records);
                                  snapshots.write(records);
+                                 tracks.write_checkpoint(records);
                                });
       last_checkpoint = std::chrono::steady_clock::now();
       output_seconds += std::chrono::duration<double>(last_checkpoint - t0).count();
@@ -170,7 +180,10 @@ int main(int argc, char** argv) {
       }
       output_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
-    if (system.step == first_step) record(true);
+    if (system.step == first_step) {
+      record(true);
+      if (tracks.enabled()) tracks.update(axial());
+    }
     const auto fixed_steps = params.integer("steps");
     while (mode == "triaxial" ? axial() < final_strain : system.step - first_step < fixed_steps) {
       simulation.step(1);
@@ -178,6 +191,7 @@ int main(int argc, char** argv) {
       if (checked) journal.check();
       const bool series_row = (system.step - first_step) % series_interval == 0;
       if (series_row || (next_due < due.size() && axial() >= due[next_due].strain)) record(series_row);
+      if (tracks.enabled() && (system.step - first_step) % tracks.interval() == 0) tracks.update(axial());
       // Checkpoints only right after a strong/weak check, so no crossing is pending in them.
       if (checked && checkpoint_minutes > 0 &&
           std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >= 60 * checkpoint_minutes)
@@ -191,6 +205,7 @@ int main(int argc, char** argv) {
       }
     }
     if ((system.step - first_step) % series_interval != 0) record(true);
+    if (tracks.enabled() && (system.step - first_step) % tracks.interval() != 0) tracks.update(axial());
     if (mode == "fixed")
       for (; next_due < due.size(); ++next_due) snapshots.take(due[next_due].name, system, -axial());
     system.cell.set_velocity_gradient(geom::Mat3::Zero());
@@ -206,6 +221,7 @@ int main(int argc, char** argv) {
       series.write(root);
       journal.write(root);
       snapshots.write(root);
+      tracks.write(root);
       io::write_provenance(root, context.provenance, wall);
       file.close();
     }
