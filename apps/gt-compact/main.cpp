@@ -8,7 +8,6 @@
 #include <graintrace/dem/diagnostics.hpp>
 #include <graintrace/dem/servo.hpp>
 #include <graintrace/dem/simulation.hpp>
-#include <graintrace/dem/checkpoint.hpp>
 #include <graintrace/stages/checkpoint_io.hpp>
 #include <graintrace/stages/run_loop.hpp>
 #include <graintrace/stages/stage_params.hpp>
@@ -67,21 +66,10 @@ int main(int argc, char** argv) {
     }
     const std::int64_t first_step = system.step;
     // Resume from a checkpoint of this very run; write one every checkpoint_minutes.
-    const double checkpoint_minutes = params.real("checkpoint_minutes");
-    if (!(checkpoint_minutes >= 0)) throw bad_input("key 'checkpoint_minutes': must not be negative");
-    const auto checkpoint_file = stages::checkpoint_path(context.output);
-    const std::string key = stages::resume_key(context.provenance);
-    if (const auto checkpoint = stages::read_checkpoint(checkpoint_file, key, [](const io::Group&) {})) {
-      dem::restore(simulation, checkpoint->image);
-      spdlog::info("resumed from {} at step {}", checkpoint_file.string(), system.step);
-    }
-    auto last_checkpoint = std::chrono::steady_clock::now();
+    stages::Checkpointer checkpoints(context.output, context.provenance, params.real("checkpoint_minutes"));
+    (void)checkpoints.resume(simulation, [](const io::Group&) {});
     auto maybe_checkpoint = [&] {
-      if (checkpoint_minutes == 0 ||
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() < 60 * checkpoint_minutes)
-        return;
-      stages::write_checkpoint(checkpoint_file, dem::capture(simulation), key, 0, context.provenance, [](const io::Group&) {});
-      last_checkpoint = std::chrono::steady_clock::now();
+      if (checkpoints.due()) checkpoints.write(simulation, 0, [](const io::Group&) {});
     };
     stages::Progress progress("compact", mode == "servo" ? max_steps : params.integer("steps"));
     dem::Diagnostics d;
@@ -128,8 +116,7 @@ int main(int argc, char** argv) {
                  d.unbalanced_force_ratio, d.kinetic_to_elastic, system.step - first_step);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stages::write_state_file(context.output, system, system.cell.lattice(), "compact", context.provenance, wall);
-    std::error_code ignored;
-    std::filesystem::remove(checkpoint_file, ignored);
+    checkpoints.remove();
     stages::log_timing(simulation, system.particles.size(), system.step - first_step, wall);
   });
 }

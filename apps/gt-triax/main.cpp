@@ -11,7 +11,6 @@
 #include <graintrace/io/atomic.hpp>
 #include <graintrace/io/provenance.hpp>
 #include <graintrace/io/schema.hpp>
-#include <graintrace/dem/checkpoint.hpp>
 #include <graintrace/stages/checkpoint_io.hpp>
 #include <graintrace/stages/run_loop.hpp>
 #include <graintrace/stages/stage_params.hpp>
@@ -139,34 +138,24 @@ int main(int argc, char** argv) {
     double output_seconds = 0;
 
     // Resume from a checkpoint of this very run (same program, parameters and inputs).
-    const double checkpoint_minutes = params.real("checkpoint_minutes");
-    if (!(checkpoint_minutes >= 0)) throw bad_input("key 'checkpoint_minutes': must not be negative");
-    const auto checkpoint_file = stages::checkpoint_path(context.output);
-    const std::string key = stages::resume_key(context.provenance);
+    stages::Checkpointer checkpoints(context.output, context.provenance, params.real("checkpoint_minutes"));
     const std::int64_t first_step = system.step;
-    if (const auto checkpoint = stages::read_checkpoint(checkpoint_file, key, [&](const io::Group& records) {
+    if (const auto next = checkpoints.resume(simulation, [&](const io::Group& records) {
           series.read(records);
           journal.read(records);
           snapshots.read(records);
           tracks.read_checkpoint(records);
-        })) {
-      dem::restore(simulation, checkpoint->image);
-      next_due = static_cast<std::size_t>(checkpoint->next_snapshot);
-      spdlog::info("resumed from {} at step {} (-eps11 {:.5f})", checkpoint_file.string(), system.step,
-                   -stages::log_strain(system.cell, reference)[0]);
-    }
-    auto last_checkpoint = std::chrono::steady_clock::now();
+        }))
+      next_due = static_cast<std::size_t>(*next);
     auto write_checkpoint = [&] {
       const auto t0 = std::chrono::steady_clock::now();
-      stages::write_checkpoint(checkpoint_file, dem::capture(simulation), key, static_cast<std::int64_t>(next_due),
-                               context.provenance, [&](const io::Group& records) {
-                                 series.write(records);
-                                 journal.write(records);
-                                 snapshots.write(records);
-                                 tracks.write_checkpoint(records);
-                               });
-      last_checkpoint = std::chrono::steady_clock::now();
-      output_seconds += std::chrono::duration<double>(last_checkpoint - t0).count();
+      checkpoints.write(simulation, static_cast<std::int64_t>(next_due), [&](const io::Group& records) {
+        series.write(records);
+        journal.write(records);
+        snapshots.write(records);
+        tracks.write_checkpoint(records);
+      });
+      output_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
 
     stages::Progress progress("triax", mode == "fixed" ? static_cast<double>(params.integer("steps")) : final_strain);
@@ -193,9 +182,7 @@ int main(int argc, char** argv) {
       if (series_row || (next_due < due.size() && axial() >= due[next_due].strain)) record(series_row);
       if (tracks.enabled() && (system.step - first_step) % tracks.interval() == 0) tracks.update(axial());
       // Checkpoints only right after a strong/weak check, so no crossing is pending in them.
-      if (checked && checkpoint_minutes > 0 &&
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >= 60 * checkpoint_minutes)
-        write_checkpoint();
+      if (checked && checkpoints.due()) write_checkpoint();
       if (series_row) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         progress.update(mode == "fixed" ? static_cast<double>(system.step - first_step) : axial(),
@@ -226,8 +213,7 @@ int main(int argc, char** argv) {
       file.close();
     }
     output.commit();
-    std::error_code ignored;
-    std::filesystem::remove(checkpoint_file, ignored);
+    checkpoints.remove();
     output_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto d = dem::compute_diagnostics(system);
     spdlog::info("reached -eps11 {:.4f}: p {:.5g} Pa, q/p {:.4f}, void ratio {:.4f}; {} journal events, {} snapshots",

@@ -79,4 +79,34 @@ std::optional<Checkpoint> read_checkpoint(const std::filesystem::path& path, con
   return checkpoint;
 }
 
+Checkpointer::Checkpointer(const std::filesystem::path& output, const Provenance& provenance, double minutes)
+    : path_(checkpoint_path(output)), provenance_(provenance), key_(resume_key(provenance)), minutes_(minutes),
+      last_(std::chrono::steady_clock::now()) {
+  if (!(minutes >= 0)) throw bad_input("key 'checkpoint_minutes': must not be negative");
+}
+
+std::optional<std::int64_t> Checkpointer::resume(dem::Simulation& simulation,
+                                                 const std::function<void(const io::Group&)>& read_records) {
+  const auto checkpoint = read_checkpoint(path_, key_, read_records);
+  if (!checkpoint) return std::nullopt;
+  dem::restore(simulation, checkpoint->image);
+  spdlog::info("resumed from {} at step {}", path_.string(), checkpoint->step);
+  return checkpoint->next_snapshot;
+}
+
+bool Checkpointer::due() const {
+  return minutes_ > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >= 60 * minutes_;
+}
+
+void Checkpointer::write(const dem::Simulation& simulation, std::int64_t next_snapshot,
+                         const std::function<void(const io::Group&)>& write_records) {
+  write_checkpoint(path_, dem::capture(simulation), key_, next_snapshot, provenance_, write_records);
+  last_ = std::chrono::steady_clock::now();
+}
+
+void Checkpointer::remove() const {
+  std::error_code ignored;
+  std::filesystem::remove(path_, ignored);
+}
+
 }  // namespace graintrace::stages

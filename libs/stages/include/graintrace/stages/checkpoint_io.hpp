@@ -3,8 +3,10 @@
 #pragma once
 #include <graintrace/core/app.hpp>
 #include <graintrace/dem/checkpoint.hpp>
+#include <graintrace/dem/simulation.hpp>
 #include <graintrace/io/h5.hpp>
 
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -32,5 +34,31 @@ struct Checkpoint {
 /// with a log line saying why); `read_records` reads /records.
 [[nodiscard]] std::optional<Checkpoint> read_checkpoint(const std::filesystem::path& path, const std::string& key,
                                                         const std::function<void(const io::Group&)>& read_records);
+
+/// What a long stage does with checkpoints: resume from a matching one, write one when
+/// `minutes` of wall time have passed, remove it once the output is complete.
+class Checkpointer {
+ public:
+  /// Checkpoints of `output` every `minutes` (0: none; negative: bad_input).
+  Checkpointer(const std::filesystem::path& output, const Provenance& provenance, double minutes);
+  /// Restores `simulation` and, through `read_records`, the stage's records from a checkpoint
+  /// of this very run; returns its next_snapshot counter, or nullopt when there is none.
+  [[nodiscard]] std::optional<std::int64_t> resume(dem::Simulation& simulation,
+                                                   const std::function<void(const io::Group&)>& read_records);
+  /// Whether the interval has passed since the last checkpoint (or the start).
+  [[nodiscard]] bool due() const;
+  /// Writes a checkpoint now.
+  void write(const dem::Simulation& simulation, std::int64_t next_snapshot,
+             const std::function<void(const io::Group&)>& write_records);
+  /// Removes the checkpoint file, if any.
+  void remove() const;
+
+ private:
+  std::filesystem::path path_;
+  const Provenance& provenance_;
+  std::string key_;
+  double minutes_;
+  std::chrono::steady_clock::time_point last_;
+};
 
 }  // namespace graintrace::stages
