@@ -21,12 +21,27 @@ description: >
   (Fig. 7a; at most max_scatter_points per pair), with the row of its pair. /small_strains
   and /large_strains merge the pairs whose a has -eps11 below / at or above
   /pairs@small_strain_limit (paper: 0.01 %).
+  /tracks (optional, present only when the triax input has /tracks) follows each tracked
+  contact of the input (same group names; paper Figs. 5 and 6). Index 0 of the [S, 2, ...]
+  datasets is the first particle p, 1 the second q. direction is the unit body-frame point
+  (body_point / |body_point|), latitude = asin(direction_z) and longitude =
+  atan2(direction_y, direction_x) in degrees; path_length is the unfolded length sum |delta
+  body_point| on each particle up to each sample, normalized_path_length the same over the
+  particle's radius; elapsed_strain is strain - strain[0] (-eps11). Segment s runs from
+  sample s-1 to s (entries of sample 0 are zero): sliding is the input's sliding flag at s
+  (1: slip segment), du_rigid is Eq. 1 with the stored displacement and rotation
+  increments and the mid-segment contact geometry, du_slip its tangential part (Eq. 5),
+  du_roll Eq. 6 (rolling convention /pairs@rolling_convention). @mean_direction is the unit
+  sum over segments of du_roll + du_slip / 2 (the trace on p, Eq. 8), zero when that sum is
+  zero; roll_along and slip_along are du_roll and du_slip projected on it, cumulative_* their
+  running sums.
 dimensions:
   K: snapshot pairs
   M: motions (5)
   H: xi1 histogram bins
   H1: xi1 histogram edges (H + 1)
   N: scatter points
+  S*: samples of a contact track
 groups:
   /pairs:
     attributes:
@@ -44,6 +59,19 @@ groups:
       degenerate: {type: int64}
   /large_strains:
     attributes: *group
+  /tracks:
+    required: false
+    attributes:
+      count: {type: int64}
+  /tracks/*:
+    required: false
+    attributes:
+      particle_id: {type: int64, shape: [2]}
+      radius: {type: float64, shape: [2]}
+      created_strain: {type: float64}
+      ended_strain: {type: float64}
+      censored: {type: int64}
+      mean_direction: {type: float64, shape: [3]}
 datasets:
   /motions: {dtype: string, shape: [M], unit: ""}
   /xi1_edges: {dtype: float64, shape: [H1], unit: "1"}
@@ -75,3 +103,19 @@ datasets:
   /large_strains/vector_standard_deviation: {dtype: float64, shape: [M], unit: "1"}
   /large_strains/xi1_counts: {dtype: float64, shape: [M, H], unit: "1"}
   /large_strains/xi1_density: {dtype: float64, shape: [M, H], unit: "1"}
+  /tracks/*/strain: {dtype: float64, shape: [S*], unit: "1", required: false, description: "-eps11"}
+  /tracks/*/elapsed_strain: {dtype: float64, shape: [S*], unit: "1", required: false}
+  /tracks/*/direction: {dtype: float64, shape: [S*, 2, 3], unit: "1", required: false, description: "unit body-frame contact point"}
+  /tracks/*/latitude: {dtype: float64, shape: [S*, 2], unit: deg, required: false}
+  /tracks/*/longitude: {dtype: float64, shape: [S*, 2], unit: deg, required: false}
+  /tracks/*/path_length: {dtype: float64, shape: [S*, 2], unit: m, required: false, description: "unfolded, cumulative"}
+  /tracks/*/normalized_path_length: {dtype: float64, shape: [S*, 2], unit: "1", required: false, description: "path_length / radius"}
+  /tracks/*/contact_radius: {dtype: float64, shape: [S*], unit: m, required: false}
+  /tracks/*/sliding: {dtype: uint8, shape: [S*], unit: "", required: false, description: "1: segment ending at the sample slips"}
+  /tracks/*/du_rigid: {dtype: float64, shape: [S*, 3], unit: m, required: false, description: "Eq. 1 per segment"}
+  /tracks/*/du_slip: {dtype: float64, shape: [S*, 3], unit: m, required: false, description: "tangential du_rigid per segment"}
+  /tracks/*/du_roll: {dtype: float64, shape: [S*, 3], unit: m, required: false, description: "Eq. 6 per segment"}
+  /tracks/*/roll_along: {dtype: float64, shape: [S*], unit: m, required: false}
+  /tracks/*/slip_along: {dtype: float64, shape: [S*], unit: m, required: false}
+  /tracks/*/cumulative_roll_along: {dtype: float64, shape: [S*], unit: m, required: false}
+  /tracks/*/cumulative_slip_along: {dtype: float64, shape: [S*], unit: m, required: false}

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "graintrace/analysis_io/triax_reader.hpp"
 #include "graintrace/io/schema.hpp"
@@ -126,4 +127,101 @@ TEST(GtKinematics, PureRollingStatistics) {
   double total = 0;
   for (std::size_t k = 0; k < 200; ++k) total += counts[k];
   EXPECT_EQ(total, 2.0);
+}
+
+namespace {
+
+// A tracked contact (triax /tracks/0): q (radius R) rolls without slip around the fixed,
+// equal sphere p from phi = 0.3 to 0.5 rad about x3 in 20 samples, turning by 2 dphi per
+// sample (coin rotation). The contact point then moves along a great circle of each body
+// frame: the unfolded path length on either particle is R * 0.2 exactly (up to the chords,
+// 4e-6 relative), the roll summed along the mean direction is the net chord 2 R sin(0.1),
+// and there is no slip.
+constexpr double k_track_radius = 0.5;
+constexpr double k_phi0 = 0.3, k_dphi = 0.01;
+constexpr std::size_t k_segments = 20;
+
+fixture::TriaxFixture tracked_rolling() {
+  fixture::TriaxFixture f = rolling_pair();
+  fixture::FixtureTrack t;
+  t.particle_id = {0, 1};
+  t.radius = {k_track_radius, k_track_radius};
+  t.created_strain = 0.01;
+  t.ended_strain = 0.01 + 1e-3 * k_segments;
+  const Vec3 centre_p(5, 5, 5);
+  auto n_at = [](double phi) { return Vec3(std::cos(phi), std::sin(phi), 0); };
+  for (std::size_t s = 0; s <= k_segments; ++s) {
+    const double phi = k_phi0 + k_dphi * static_cast<double>(s);
+    const Eigen::Quaterniond q_p = Eigen::Quaterniond::Identity();
+    const Eigen::Quaterniond q_q(Eigen::AngleAxisd(2 * (phi - k_phi0), Vec3::UnitZ()));
+    const Vec3 n = n_at(phi);
+    const Vec3 centre_q = centre_p + 2 * k_track_radius * n;
+    const Vec3 point = centre_p + k_track_radius * n;
+    t.strain.push_back(0.01 + 1e-3 * static_cast<double>(s));
+    t.position.push_back({centre_p, centre_q});
+    t.orientation.push_back({q_p, q_q});
+    t.body_point.push_back({q_p.conjugate() * (point - centre_p), q_q.conjugate() * (point - centre_q)});
+    t.normal.push_back(n);
+    t.contact_radius.push_back(0.01 + 1e-4 * static_cast<double>(s));
+    t.sliding.push_back(s % 5 == 0 ? 1 : 0);
+    const Vec3 du_q = s == 0 ? Vec3::Zero() : Vec3(2 * k_track_radius * (n - n_at(phi - k_dphi)));
+    const Vec3 dtheta_q = s == 0 ? Vec3::Zero() : Vec3(0, 0, 2 * k_dphi);
+    t.displacement_increment.push_back({Vec3::Zero(), du_q});
+    t.rotation_increment.push_back({Vec3::Zero(), dtheta_q});
+  }
+  f.tracks.push_back(t);
+  return f;
+}
+
+}  // namespace
+
+TEST(GtKinematics, TrackOfPureRollingHasArcLengthPathAndNoSlip) {
+  fixture::write_triax(scratch("tracked.h5"), tracked_rolling());
+  const auto r = run_program("gt-kinematics -i tracked.h5 -o tracked_kinematics.h5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::File f = io::open_checked(scratch("tracked_kinematics.h5").string(), {"graintrace.kinematics"});
+  const auto root = f.root();
+  ASSERT_TRUE(root.has("tracks/0"));
+  EXPECT_EQ(root.open_group("tracks").integer_attribute("count"), 1);
+  const io::Group g = root.open_group("tracks/0");
+  const std::size_t n = k_segments + 1;
+  io::Shape shape;
+  const auto length = g.read<double>("path_length", &shape);
+  ASSERT_EQ(shape, (io::Shape{n, 2}));
+  const double arc = k_track_radius * k_dphi * static_cast<double>(k_segments);
+  const double chord = 2 * k_track_radius * std::sin(0.5 * k_dphi * static_cast<double>(k_segments));
+  EXPECT_EQ(length[0], 0.0);
+  EXPECT_NEAR(length[2 * k_segments], arc, 1e-5 * arc);      // on p
+  EXPECT_NEAR(length[2 * k_segments + 1], arc, 1e-5 * arc);  // on q
+  EXPECT_GT(length[2 * k_segments], chord + 1e-4 * arc);     // unfolded, not the net chord
+  const auto normalized = g.read<double>("normalized_path_length");
+  EXPECT_NEAR(normalized[2 * k_segments], arc / k_track_radius, 1e-5);
+  const auto elapsed = g.read<double>("elapsed_strain");
+  EXPECT_NEAR(elapsed.back(), 1e-3 * k_segments, 1e-12);
+  // Path on p's surface: the equator (latitude 0) from longitude 0.3 rad to 0.5 rad.
+  const auto lat = g.read<double>("latitude");
+  const auto lon = g.read<double>("longitude");
+  EXPECT_NEAR(lat[2 * k_segments], 0.0, 1e-9);
+  EXPECT_NEAR(lon[0], k_phi0 * 180 / std::numbers::pi, 1e-9);
+  EXPECT_NEAR(lon[2 * k_segments], (k_phi0 + 0.2) * 180 / std::numbers::pi, 1e-9);
+  // Slip segments follow the sliding flag of their end sample; sample 0 has no segment.
+  const auto sliding = g.read<std::uint8_t>("sliding");
+  ASSERT_EQ(sliding.size(), n);
+  EXPECT_EQ(sliding[0], 0);
+  for (std::size_t s = 1; s < n; ++s) EXPECT_EQ(sliding[s], s % 5 == 0 ? 1 : 0) << s;
+  // Pure rolling: roll along the mean direction sums to the net chord, slip to zero.
+  const auto roll = g.read<double>("cumulative_roll_along");
+  const auto slip = g.read<double>("cumulative_slip_along");
+  EXPECT_NEAR(roll.back(), chord, 1e-3 * chord);
+  EXPECT_NEAR(slip.back(), 0.0, 1e-3 * chord);
+  const auto mean_dir = g.real_list_attribute("mean_direction");
+  ASSERT_EQ(mean_dir.size(), 3u);
+  const double mid = k_phi0 + 0.1;
+  EXPECT_NEAR(mean_dir[0], -std::sin(mid), 1e-3);
+  EXPECT_NEAR(mean_dir[1], std::cos(mid), 1e-3);
+  // A file without /tracks writes none.
+  fixture::write_triax(scratch("untracked.h5"), rolling_pair());
+  ASSERT_EQ(run_program("gt-kinematics -i untracked.h5 -o untracked_kinematics.h5").exit_code, 0);
+  const io::File u = io::open_checked(scratch("untracked_kinematics.h5").string(), {"graintrace.kinematics"});
+  EXPECT_FALSE(u.root().has("tracks"));
 }

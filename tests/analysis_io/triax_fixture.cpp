@@ -224,6 +224,58 @@ void write_triax(const std::filesystem::path& path, const TriaxFixture& f) {
   const io::Group snapshots = root.create_group("snapshots");
   snapshots.set_attribute("count", static_cast<std::int64_t>(f.snapshots.size()));
   for (const auto& s : f.snapshots) write_snapshot(snapshots, s);
+  if (!f.tracks.empty()) {
+    const io::Group tracks = root.create_group("tracks");
+    tracks.set_attribute("count", static_cast<std::int64_t>(f.tracks.size()));
+    tracks.set_attribute("track_count", static_cast<std::int64_t>(f.tracks.size()));
+    tracks.set_attribute("interval", std::int64_t{10});
+    tracks.set_attribute("window", std::vector<double>{0.0, 1.0});
+    for (std::size_t k = 0; k < f.tracks.size(); ++k) {
+      const FixtureTrack& t = f.tracks[k];
+      const io::Group g = tracks.create_group(std::to_string(k));
+      g.set_attribute("particle_id", std::vector<std::int64_t>{t.particle_id[0], t.particle_id[1]});
+      g.set_attribute("radius", std::vector<double>{t.radius[0], t.radius[1]});
+      g.set_attribute("created_step", std::int64_t{0});
+      g.set_attribute("created_strain", t.created_strain);
+      g.set_attribute("ended_step", static_cast<std::int64_t>(10 * t.strain.size()));
+      g.set_attribute("ended_strain", t.ended_strain);
+      g.set_attribute("censored", static_cast<std::int64_t>(t.censored ? 1 : 0));
+      const hsize_t n = t.strain.size();
+      std::vector<std::int64_t> step;
+      std::vector<double> contact, body, normal, overlap, force, tangential, position, orientation, du, dtheta;
+      auto push = [](std::vector<double>& out, const Eigen::Vector3d& v) { out.insert(out.end(), {v.x(), v.y(), v.z()}); };
+      for (std::size_t s = 0; s < n; ++s) {
+        step.push_back(static_cast<std::int64_t>(10 * s));
+        push(contact, t.position[s][0] + t.orientation[s][0] * t.body_point[s][0]);
+        push(normal, t.normal[s]);
+        overlap.push_back(1e-3);
+        force.push_back(1.0);
+        push(tangential, Eigen::Vector3d::Zero());
+        for (std::size_t j = 0; j < 2; ++j) {
+          push(body, t.body_point[s][j]);
+          push(position, t.position[s][j]);
+          push(du, t.displacement_increment[s][j]);
+          push(dtheta, t.rotation_increment[s][j]);
+          const auto& q = t.orientation[s][j];
+          orientation.insert(orientation.end(), {q.w(), q.x(), q.y(), q.z()});
+        }
+      }
+      g.write("step", step, {n}, "");
+      g.write("strain", t.strain, {n}, "1");
+      g.write("contact_point", contact, {n, 3}, "m");
+      g.write("body_point", body, {n, 2, 3}, "m");
+      g.write("normal", normal, {n, 3}, "1");
+      g.write("overlap", overlap, {n}, "m");
+      g.write("contact_radius", t.contact_radius, {n}, "m");
+      g.write("normal_force", force, {n}, "N");
+      g.write("tangential_force", tangential, {n, 3}, "N");
+      g.write("sliding", t.sliding, {n}, "");
+      g.write("position", position, {n, 2, 3}, "m");
+      g.write("orientation", orientation, {n, 2, 4}, "1");
+      g.write("displacement_increment", du, {n, 2, 3}, "m");
+      g.write("rotation_increment", dtheta, {n, 2, 3}, "rad");
+    }
+  }
   Provenance provenance;
   provenance.program = "triax_fixture";
   provenance.version = "test";

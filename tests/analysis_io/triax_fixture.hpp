@@ -57,6 +57,20 @@ struct FixtureInitial {
   bool strong = false;
 };
 
+/// One /tracks/<k> group (data_schema/triax.yaml), S samples; [S, 2, ...] rows p then q.
+struct FixtureTrack {
+  std::array<std::int64_t, 2> particle_id{0, 1};
+  std::array<double, 2> radius{1.0, 1.0};
+  double created_strain = 0.0, ended_strain = 0.0;  ///< -eps11
+  bool censored = false;
+  std::vector<double> strain;                       ///< -eps11 per sample
+  std::vector<std::array<Eigen::Vector3d, 2>> body_point, position, displacement_increment, rotation_increment;
+  std::vector<std::array<Eigen::Quaterniond, 2>> orientation;
+  std::vector<Eigen::Vector3d> normal;
+  std::vector<double> contact_radius;
+  std::vector<std::uint8_t> sliding;
+};
+
 /// A whole triax file.
 struct TriaxFixture {
   std::size_t particles = 8;                   ///< ids 0..particles-1 in the final state
@@ -65,6 +79,7 @@ struct TriaxFixture {
   std::vector<FixtureInitial> initial;
   std::vector<FixtureEvent> events;
   std::vector<FixtureSnapshot> snapshots;
+  std::vector<FixtureTrack> tracks;            ///< written as /tracks when not empty
   std::string omit;                            ///< path deleted after writing ("" : none)
 };
 

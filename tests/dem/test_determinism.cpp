@@ -1,7 +1,8 @@
 // Determinism: the same small random packing (1100 spheres, several reduction chunks, neighbour
 // rebuilds and spatial reorders, servo-driven compression through jamming) stepped on 1 and on
 // 2 OpenMP threads gives bit-identical positions, velocities, spins, contact history, energy
-// ledger and event journal. Source: DESIGN.md §4 (fixed-order per-body gather).
+// ledger and event journal; so do the 2-lane SIMD and the scalar force paths. Source: DESIGN.md
+// §4 (fixed-order per-body gather).
 #include "support.hpp"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,7 @@ struct Outcome {
   std::vector<ContactEvent> events;
 };
 
-Outcome run(int threads) {
+Outcome run(int threads, bool vector_kernel = true) {
   RandomGasOptions gas;
   gas.count = 1100;
   gas.seed = 11;
@@ -30,6 +31,7 @@ Outcome run(int threads) {
   for (Vec3& v : out.system.particles.velocity) v = Vec3(rng.normal(), rng.normal(), rng.normal()) * 0.05;
   SimulationOptions options;
   options.threads = threads;
+  options.vector_kernel = vector_kernel;
   options.reorder_interval = 2;
   options.local_damping = 0.2;
   Simulation sim(out.system, options);
@@ -48,11 +50,7 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-}  // namespace
-
-TEST(Determinism, OneAndTwoThreadsBitIdentical) {
-  const Outcome one = run(1);
-  const Outcome two = run(2);
+void expect_bit_identical(const Outcome& one, const Outcome& two) {
   const Particles& a = one.system.particles;
   const Particles& b = two.system.particles;
   EXPECT_TRUE(same_bits(a.id, b.id));
@@ -79,3 +77,10 @@ TEST(Determinism, OneAndTwoThreadsBitIdentical) {
   for (std::size_t k = 0; k < one.system.contacts.size(); ++k) touching += one.system.contacts.touching(k);
   EXPECT_GT(touching, 500u) << "the packing should be in contact";
 }
+
+}  // namespace
+
+TEST(Determinism, OneAndTwoThreadsBitIdentical) { expect_bit_identical(run(1), run(2)); }
+
+// The 2-lane SIMD force path and the scalar path give the same bits (hertz_mindlin_x2.hpp).
+TEST(Determinism, VectorAndScalarForcePathsBitIdentical) { expect_bit_identical(run(1, true), run(1, false)); }

@@ -76,10 +76,35 @@ void write_journal_input(const std::string& name) {
       {{"B", 3}, {"B1", 4}, {"R", 2}, {"S", 3}}, "collision_filter: true\nstrong_reference_strain: 0.01\n");
 }
 
-void write_kinematics_input(const std::string& name) {
+// One crafted single-contact track (/tracks/0, 3 samples, the paper's Fig. 6 numbers: a
+// normalised path on p of 0.256 over an elapsed strain of 0.018).
+void write_track(const io::Group& root) {
+  const io::Group tracks = ensure_group(root, "tracks");
+  tracks.set_attribute("count", std::int64_t{1});
+  const io::Group g = ensure_group(root, "tracks/0");
+  g.set_attribute("particle_id", std::vector<std::int64_t>{3, 7});
+  g.set_attribute("radius", std::vector<double>{0.5, 0.5});
+  g.set_attribute("created_strain", 0.409);
+  g.set_attribute("ended_strain", 0.427);
+  g.set_attribute("censored", std::int64_t{0});
+  g.set_attribute("mean_direction", std::vector<double>{0, 1, 0});
+  g.write("strain", std::vector<double>{0.409, 0.418, 0.427}, {3}, "1");
+  g.write("elapsed_strain", std::vector<double>{0, 0.009, 0.018}, {3}, "1");
+  g.write("latitude", std::vector<double>{-30, -29, -31, -30, -33, -28}, {3, 2}, "deg");
+  g.write("longitude", std::vector<double>{10, 11, 12, 13, 15, 14}, {3, 2}, "deg");
+  g.write("normalized_path_length", std::vector<double>{0, 0, 0.1, 0.1, 0.256, 0.2}, {3, 2}, "1");
+  g.write("path_length", std::vector<double>{0, 0, 0.05, 0.05, 0.128, 0.1}, {3, 2}, "m");
+  g.write("contact_radius", std::vector<double>{0.01, 0.02, 0.015}, {3}, "m");
+  g.write("sliding", std::vector<std::uint8_t>{0, 1, 0}, {3}, "");
+  g.write("cumulative_roll_along", std::vector<double>{0, 0.02, 0.03}, {3}, "m");
+  g.write("cumulative_slip_along", std::vector<double>{0, 0.01, 0.01}, {3}, "m");
+}
+
+void write_kinematics_input(const std::string& name, bool tracks = false) {
   write_kind(
       scratch(name), "graintrace.kinematics",
-      [](const io::Group& root) {
+      [tracks](const io::Group& root) {
+        if (tracks) write_track(root);
         root.write_strings("motions", {"centers_t", "rigid_t", "roll", "migration_p", "measured_migration_p"}, "");
         root.write("xi1_edges", std::vector<double>{-2, -1, 0, 1, 2}, {5}, "1");
         const io::Group pairs = ensure_group(root, "pairs");
@@ -260,6 +285,26 @@ TEST_F(GtReport, MissingJournalIsNamed) {
   EXPECT_TRUE(contains(md, "**Fig. 9: not available** — graph.h5"));
   EXPECT_FALSE(contains(md, "**Table 1: not available**"));
   EXPECT_FALSE(std::filesystem::exists(scratch("nojournal/figures/fig8_strong_persistence.csv")));
+}
+
+TEST_F(GtReport, TracksGiveFigs5And6) {
+  write_kinematics_input("kinematics_tracks.h5", true);
+  const auto r = run_program("gt-report -i kinematics_tracks.h5 -i triax.h5 -o tracks/index.html --set gnuplot=none");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = read_text(scratch("tracks/index.md"));
+  EXPECT_FALSE(contains(md, "**Figs. 5–6 counterparts: not available**"));
+  // Track 0: particles 3 and 7, path 0.256 on p and 0.2 on q over 0.018 (14.2 times), one slip segment of 2.
+  EXPECT_TRUE(contains(md, "| 0 | 3, 7 |"));
+  EXPECT_TRUE(contains(md, "| 3 | 1 of 2 | 0.256 | 0.2 | 0.018 | 14.2 |"));
+  EXPECT_TRUE(contains(md, "Fig. 5 counterpart"));
+  EXPECT_TRUE(contains(md, "Fig. 6 counterpart"));
+  const std::string fig5 = read_text(scratch("tracks/figures/fig5_contact_path.csv"));
+  EXPECT_TRUE(contains(fig5, "series,longitude_deg,latitude_deg\n"));
+  EXPECT_TRUE(contains(fig5, "\nslip,"));
+  EXPECT_TRUE(contains(fig5, "\nno slip,"));
+  const std::string fig6 = read_text(scratch("tracks/figures/fig6_path_length.csv"));
+  EXPECT_TRUE(contains(fig6, "track 0,"));
+  EXPECT_TRUE(contains(fig6, "0.256"));
 }
 
 TEST_F(GtReport, WithoutGnuplotTablesStillBuild) {

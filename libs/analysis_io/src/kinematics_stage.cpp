@@ -4,6 +4,8 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <set>
 
 #include "graintrace/analysis_io/output.hpp"
@@ -63,7 +65,157 @@ void write_group(const io::Group& root, const std::string& name, const MotionSta
   rows.write(g, {}, bins);
 }
 
+// Reads dataset `name` of track group g and checks its element count (S × per_sample).
+std::vector<double> track_reals(const io::Group& g, const std::string& name, std::size_t samples, std::size_t per_sample) {
+  auto v = g.read<double>(name);
+  if (v.size() != samples * per_sample)
+    throw bad_input(g.file() + ": dataset " + g.child_path(name) + " has " + std::to_string(v.size()) +
+                    " elements, expected " + std::to_string(samples * per_sample) + " (S = " + std::to_string(samples) + ")");
+  return v;
+}
+
+Vec3 vec_at(const std::vector<double>& v, std::size_t k) { return {v[3 * k], v[3 * k + 1], v[3 * k + 2]}; }
+
+TrackKinematics analyse_track(const io::Group& g, const std::string& name, analysis::RollingConvention rolling) {
+  TrackKinematics t;
+  t.name = name;
+  const auto ids = g.real_list_attribute("particle_id");
+  const auto radius = g.real_list_attribute("radius");
+  if (ids.size() != 2 || radius.size() != 2)
+    throw bad_input(g.file() + ": " + g.path() + ": attributes particle_id and radius must hold 2 values");
+  t.particle_id = {static_cast<std::int64_t>(ids[0]), static_cast<std::int64_t>(ids[1])};
+  t.radius = {radius[0], radius[1]};
+  t.created_strain = g.real_attribute("created_strain");
+  t.ended_strain = g.real_attribute("ended_strain");
+  t.censored = g.integer_attribute("censored") != 0;
+  t.strain = g.read<double>("strain");
+  const std::size_t n = t.strain.size();
+  const auto body = track_reals(g, "body_point", n, 6);
+  const auto normal = track_reals(g, "normal", n, 3);
+  const auto orientation = track_reals(g, "orientation", n, 8);
+  const auto du = track_reals(g, "displacement_increment", n, 6);
+  const auto dtheta = track_reals(g, "rotation_increment", n, 6);
+  t.contact_radius = track_reals(g, "contact_radius", n, 1);
+  const auto sliding = g.read<std::uint8_t>("sliding");
+  if (sliding.size() != n) throw bad_input(g.file() + ": dataset " + g.child_path("sliding") + " is not of length S");
+  auto world_r = [&](std::size_t s, std::size_t k) {  // contact point − centre, world frame
+    const std::size_t o = 8 * s + 4 * k;
+    const Eigen::Quaterniond q(orientation[o], orientation[o + 1], orientation[o + 2], orientation[o + 3]);
+    return Vec3(q.normalized() * vec_at(body, 2 * s + k));
+  };
+  constexpr double deg = 180.0 / std::numbers::pi;
+  Vec3 trend = Vec3::Zero();
+  for (std::size_t s = 0; s < n; ++s) {
+    t.elapsed_strain.push_back(t.strain[s] - t.strain[0]);
+    std::array<Vec3, 2> d;
+    std::array<double, 2> lat{}, lon{}, len{};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const Vec3 b = vec_at(body, 2 * s + k);
+      d[k] = b.norm() > 0 ? Vec3(b.normalized()) : Vec3::Zero();
+      lat[k] = std::asin(std::clamp(d[k].z(), -1.0, 1.0)) * deg;
+      lon[k] = std::atan2(d[k].y(), d[k].x()) * deg;
+      len[k] = s == 0 ? 0.0 : t.path_length[s - 1][k] + (b - vec_at(body, 2 * (s - 1) + k)).norm();
+    }
+    t.direction.push_back(d);
+    t.latitude_deg.push_back(lat);
+    t.longitude_deg.push_back(lon);
+    t.path_length.push_back(len);
+    t.sliding.push_back(s == 0 ? 0 : (sliding[s] != 0 ? 1 : 0));
+    if (s == 0) {
+      t.du_rigid.push_back(Vec3::Zero());
+      t.du_slip.push_back(Vec3::Zero());
+      t.du_roll.push_back(Vec3::Zero());
+      continue;
+    }
+    // Mid-segment geometry, increments as stored (changes since sample s − 1).
+    const Vec3 r_p = 0.5 * (world_r(s - 1, 0) + world_r(s, 0));
+    const Vec3 r_q = 0.5 * (world_r(s - 1, 1) + world_r(s, 1));
+    Vec3 nm = vec_at(normal, s - 1) + vec_at(normal, s);
+    nm = nm.norm() > 0 ? Vec3(nm.normalized()) : vec_at(normal, s);
+    const Vec3 dtp = vec_at(dtheta, 2 * s), dtq = vec_at(dtheta, 2 * s + 1);
+    const Vec3 rigid = analysis::du_rigid(analysis::du_centers(vec_at(du, 2 * s), vec_at(du, 2 * s + 1)), dtp, dtq, r_p, r_q);
+    const Vec3 slip = analysis::tangential_part(rigid, nm);
+    const Vec3 roll = analysis::du_roll(analysis::sphere_curvature(t.radius[0], nm), analysis::sphere_curvature(t.radius[1], nm),
+                                        dtp, dtq, nm, rigid, rolling);
+    t.du_rigid.push_back(rigid);
+    t.du_slip.push_back(slip);
+    t.du_roll.push_back(roll);
+    trend += roll + 0.5 * slip;
+  }
+  if (trend.norm() > 0) t.mean_direction = trend.normalized();
+  for (std::size_t s = 0; s < n; ++s) {
+    t.roll_along.push_back(t.du_roll[s].dot(t.mean_direction));
+    t.slip_along.push_back(t.du_slip[s].dot(t.mean_direction));
+  }
+  return t;
+}
+
+void write_track(const io::Group& tracks, const TrackKinematics& t) {
+  const io::Group g = tracks.create_group(t.name);
+  g.set_attribute("particle_id", std::vector<std::int64_t>{t.particle_id[0], t.particle_id[1]});
+  g.set_attribute("radius", std::vector<double>{t.radius[0], t.radius[1]});
+  g.set_attribute("created_strain", t.created_strain);
+  g.set_attribute("ended_strain", t.ended_strain);
+  g.set_attribute("censored", static_cast<std::int64_t>(t.censored ? 1 : 0));
+  g.set_attribute("mean_direction", std::vector<double>{t.mean_direction.x(), t.mean_direction.y(), t.mean_direction.z()});
+  const hsize_t n = t.strain.size();
+  std::vector<double> dir, lat, lon, len, norm_len, rigid, slip, roll, roll_sum, slip_sum;
+  double rs = 0, ss = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    for (std::size_t k = 0; k < 2; ++k) {
+      dir.insert(dir.end(), {t.direction[s][k].x(), t.direction[s][k].y(), t.direction[s][k].z()});
+      lat.push_back(t.latitude_deg[s][k]);
+      lon.push_back(t.longitude_deg[s][k]);
+      len.push_back(t.path_length[s][k]);
+      norm_len.push_back(t.radius[k] > 0 ? t.path_length[s][k] / t.radius[k] : 0.0);
+    }
+    auto push = [](std::vector<double>& out, const Vec3& v) { out.insert(out.end(), {v.x(), v.y(), v.z()}); };
+    push(rigid, t.du_rigid[s]);
+    push(slip, t.du_slip[s]);
+    push(roll, t.du_roll[s]);
+    rs += t.roll_along[s];
+    ss += t.slip_along[s];
+    roll_sum.push_back(rs);
+    slip_sum.push_back(ss);
+  }
+  g.write("strain", t.strain, {n}, "1");
+  g.write("elapsed_strain", t.elapsed_strain, {n}, "1");
+  g.write("direction", dir, {n, 2, 3}, "1");
+  g.write("latitude", lat, {n, 2}, "deg");
+  g.write("longitude", lon, {n, 2}, "deg");
+  g.write("path_length", len, {n, 2}, "m");
+  g.write("normalized_path_length", norm_len, {n, 2}, "1");
+  g.write("contact_radius", t.contact_radius, {n}, "m");
+  g.write("sliding", t.sliding, {n}, "");
+  g.write("du_rigid", rigid, {n, 3}, "m");
+  g.write("du_slip", slip, {n, 3}, "m");
+  g.write("du_roll", roll, {n, 3}, "m");
+  g.write("roll_along", t.roll_along, {n}, "m");
+  g.write("slip_along", t.slip_along, {n}, "m");
+  g.write("cumulative_roll_along", roll_sum, {n}, "m");
+  g.write("cumulative_slip_along", slip_sum, {n}, "m");
+}
+
 }  // namespace
+
+std::vector<TrackKinematics> analyse_tracks(const io::File& file, analysis::RollingConvention rolling) {
+  std::vector<TrackKinematics> out;
+  const io::Group root = file.root();
+  if (!root.has("tracks")) return out;
+  const io::Group tracks = root.open_group("tracks");
+  std::vector<std::string> names;
+  for (const auto& c : tracks.children())
+    if (!tracks.is_dataset(c)) names.push_back(c);
+  // Numeric names in numeric order (0, 1, ..., 10), others after them by name.
+  auto numeric = [](const std::string& s) { return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }); };
+  std::sort(names.begin(), names.end(), [&](const std::string& a, const std::string& b) {
+    if (numeric(a) != numeric(b)) return numeric(a);
+    if (numeric(a) && a.size() != b.size()) return a.size() < b.size();
+    return a < b;
+  });
+  for (const auto& name : names) out.push_back(analyse_track(tracks.open_group(name), name, rolling));
+  return out;
+}
 
 KinematicsResult analyse_triax_kinematics(const std::filesystem::path& triax_path,
                                           const KinematicsStageOptions& options) {
@@ -95,6 +247,11 @@ KinematicsResult analyse_triax_kinematics(const std::filesystem::path& triax_pat
                  pk.statistics.accepted());
     result.pairs.push_back(std::move(pk));
   }
+  result.tracks = analyse_tracks(file, options.rolling);
+  for (const auto& t : result.tracks)
+    spdlog::info("track {} ({} samples): unfolded path on p {:.4g} R over elapsed strain {:.4g}", t.name, t.strain.size(),
+                 t.strain.empty() || t.radius[0] <= 0 ? 0.0 : t.path_length.back()[0] / t.radius[0],
+                 t.elapsed_strain.empty() ? 0.0 : t.elapsed_strain.back());
   return result;
 }
 
@@ -157,6 +314,11 @@ void write_kinematics_file(const std::filesystem::path& path, const KinematicsRe
     sc.write("xi", scatter, {scatter_pair.size(), 2}, "1");
     write_group(root, "small_strains", result.small, result.small_pairs, bins);
     write_group(root, "large_strains", result.large, result.large_pairs, bins);
+    if (!result.tracks.empty()) {
+      const io::Group tracks = root.create_group("tracks");
+      tracks.set_attribute("count", static_cast<std::int64_t>(result.tracks.size()));
+      for (const auto& t : result.tracks) write_track(tracks, t);
+    }
   });
 }
 

@@ -227,8 +227,11 @@ void Simulation::kick_drift(double dt) {
   const double* im = inverse_mass_.data();
   const double* ii = inverse_inertia_.data();
 
+  const bool affine = !l.isZero(0.0);
+
 #pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
   for (std::size_t c = 0; c < chunks; ++c) {
+    using namespace geom;
     detail::BodyChunk& acc = body_chunks_[c];
     acc.local_work = 0.0;
     acc.max_drift2 = 0.0;
@@ -240,18 +243,26 @@ void Simulation::kick_drift(double dt) {
         acc.local_work += detail::local_damping(fb, v[b], alpha, half);
         acc.local_work += detail::local_damping(tb, w[b], alpha, half);
       }
-      v[b] += (half * im[b]) * fb;
-      w[b] += (half * ii[b]) * tb;
-      x[b] += dt * (v[b] + l * x[b]);
-      // dq/dt = (1/2) (0, w) q, first order, renormalised.
-      const Quat& qb = q[b];
-      const Vec3 wb = w[b];
-      Quat dq(-wb.dot(qb.vec()), qb.w() * wb.x() + wb.y() * qb.z() - wb.z() * qb.y(),
-              qb.w() * wb.y() + wb.z() * qb.x() - wb.x() * qb.z(), qb.w() * wb.z() + wb.x() * qb.y() - wb.y() * qb.x());
-      q[b].coeffs() += half * dq.coeffs();
-      // Renormalise by one Newton step for 1/|q| (the drift per step is O((w dt)^2)).
-      q[b].coeffs() *= 0.5 * (3.0 - q[b].coeffs().squaredNorm());
-      const double d2 = (x[b] - deformation * x0[b]).squaredNorm();
+      const Vec3 vb = axpy3(v[b], half * im[b], fb);
+      const Vec3 wb = axpy3(w[b], half * ii[b], tb);
+      v[b] = vb;
+      w[b] = wb;
+      const Vec3 xb = axpy3(x[b], dt, affine ? add3(vb, mul3(l, x[b])) : vb);
+      x[b] = xb;
+      // dq/dt = (1/2) (0, w) q, first order, renormalised by one Newton step for 1/|q| (the
+      // drift per step is O((w dt)^2)). Quaternion coefficients as stored: x, y, z, w.
+      double* qc = q[b].coeffs().data();
+      const double qx = qc[0], qy = qc[1], qz = qc[2], qw = qc[3];
+      const double nx = qx + half * (qw * wb.x() + wb.y() * qz - wb.z() * qy);
+      const double ny = qy + half * (qw * wb.y() + wb.z() * qx - wb.x() * qz);
+      const double nz = qz + half * (qw * wb.z() + wb.x() * qy - wb.y() * qx);
+      const double nw = qw + half * (-(wb.x() * qx + wb.y() * qy + wb.z() * qz));
+      const double renorm = 0.5 * (3.0 - (nx * nx + ny * ny + nz * nz + nw * nw));
+      qc[0] = nx * renorm;
+      qc[1] = ny * renorm;
+      qc[2] = nz * renorm;
+      qc[3] = nw * renorm;
+      const double d2 = norm2(sub3(xb, mul3(deformation, x0[b])));
       acc.max_drift2 = std::max(acc.max_drift2, d2);
     }
   }
@@ -315,10 +326,14 @@ void Simulation::compute_forces(double increment_dt) {
     using namespace geom;
     detail::PairChunk& acc = pair_chunks_[c];
     acc.reset();
-    double cs[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};  // this chunk's sum l (x) f, row-major
+    // The chunk's sums (l (x) f row-major, friction work, damping work, normal force,
+    // k_n |l|^2) in two interleaved partial sums, over its even- and odd-numbered touching
+    // pairs: the two lanes of the 2-lane path, added at the end in the same way on both paths.
+    double cs[2][13] = {};
 
-    // Everything after the model for one touching pair, shared by the scalar and 2-lane paths
-    // (so both give the same bits): torques, stores, the chunk's sums, flags and events.
+    // Everything after the model for one touching pair on the scalar path: torques, stores, the
+    // chunk's sums, flags and events (the 2-lane path below repeats it lane by lane, in the
+    // same order, so that both paths give the same bits).
     auto finish = [&](std::size_t pr, std::int32_t i, std::int32_t j, const Vec3& branch, double d2, const Vec3& n,
                       double overlap, const Vec3& f, double fn, double kn, double friction_work, double damping_work,
                       bool sliding) {
@@ -327,15 +342,16 @@ void Simulation::compute_forces(double increment_dt) {
       torque_first[pr] = scale3(-(radius[i] - 0.5 * overlap), n_cross_f);
       torque_second[pr] = scale3(-(radius[j] - 0.5 * overlap), n_cross_f);
       normal_force[pr] = fn;
+      double* sum = cs[acc.touching & 1];
       for (int a = 0; a < 3; ++a) {
-        cs[3 * a] += branch[a] * f.x();
-        cs[3 * a + 1] += branch[a] * f.y();
-        cs[3 * a + 2] += branch[a] * f.z();
+        sum[3 * a] += branch[a] * f.x();
+        sum[3 * a + 1] += branch[a] * f.y();
+        sum[3 * a + 2] += branch[a] * f.z();
       }
-      acc.friction_work += friction_work;
-      acc.damping_work += damping_work;
-      acc.normal_force_sum += fn;
-      acc.stiffness_sum += kn * d2;
+      sum[9] += friction_work;
+      sum[10] += damping_work;
+      sum[11] += fn;
+      sum[12] += kn * d2;
       acc.touching += 1;
       const double ratio = overlap * pair_constants[pr].inverse_min_radius;
       if (!(ratio <= acc.max_ratio) && !std::isnan(acc.max_ratio)) {  // larger, or the first NaN
@@ -396,18 +412,23 @@ void Simulation::compute_forces(double increment_dt) {
         const Vec3 branch = sub3(add3(x[j], offsets[image[pr]]), x[i]);
         const double contact_distance = radius[i] + radius[j];
         const double d2 = norm2(branch);
-        if (d2 >= contact_distance * contact_distance) {
-          separate(pr, i, j, tag);
-          continue;
-        }
+        // Branch-free compaction (whether a listed pair touches is unpredictable): every pair
+        // is written at `count`, which only advances for touching ones.
+        const bool touching = d2 < contact_distance * contact_distance;
         acc.touching_pairs[count] = static_cast<std::int32_t>(pr);
         acc.branch_x[count] = branch.x();
         acc.branch_y[count] = branch.y();
         acc.branch_z[count] = branch.z();
         acc.distance2[count] = d2;
-        ++count;
+        count += static_cast<std::size_t>(touching);
+        // Rarely true: a pair that stopped touching, or holds a stale overlap.
+        if (static_cast<int>(!touching) & (static_cast<int>(flags[pr] != 0) | static_cast<int>(history[pr].overlap != 0.0))) {
+          separate(pr, i, j, tag);
+        }
       }
       const std::size_t pass1_events = Events ? acc.tagged_events.size() : 0;
+      x2::v2d sums[13];
+      for (int m = 0; m < 13; ++m) sums[m] = x2::splat(0.0);
       // Pass 2: two touching pairs per step (an odd last one runs in both lanes).
       for (std::size_t k = 0; k < count; k += 2) {
         const int lanes = k + 1 < count ? 2 : 1;
@@ -444,31 +465,33 @@ void Simulation::compute_forces(double increment_dt) {
           const x2::V3 tf = x2::scale(-(in.radius_first - 0.5 * r.overlap), n_cross_f);
           const x2::V3 ts = x2::scale(-(in.radius_second - 0.5 * r.overlap), n_cross_f);
           const x2::v2d stiffness_d2 = r.normal_stiffness * d2;
+          {
+            const x2::V3& b = in.branch;
+            const x2::v2d terms[13] = {b.x * r.force.x, b.x * r.force.y, b.x * r.force.z, b.y * r.force.x,
+                                       b.y * r.force.y, b.y * r.force.z, b.z * r.force.x, b.z * r.force.y,
+                                       b.z * r.force.z, r.friction_work, x2::splat(0.0), r.normal_force,
+                                       stiffness_d2};
+            // Lane q adds to partial sum (touching index parity): lane 0 is even here because
+            // the touching pairs are taken two by two from the chunk's first.
+            if (lanes == 2) {
+              for (int m = 0; m < 13; ++m) sums[m] += terms[m];
+            } else {
+              for (int m = 0; m < 13; ++m) sums[m][0] += terms[m][0];
+            }
+          }
           const x2::v2d ratio = r.overlap * x2::v2d{pair_constants[pr0].inverse_min_radius,
                                                     pair_constants[pr1].inverse_min_radius};
           for (int q = 0; q < lanes; ++q) {
             const std::size_t pr = q == 0 ? pr0 : pr1;
-            const std::size_t kq = q == 0 ? k : k1;
             ContactHistory& h = history[pr];
-            h.tangential_force = x2::lane(r.tangential_force, q);
-            h.normal = x2::lane(r.normal, q);
+            x2::store(h.tangential_force, r.tangential_force, q);
+            x2::store(h.normal, r.normal, q);
             h.overlap = r.overlap[q];
-            force[pr] = x2::lane(r.force, q);
-            torque_first[pr] = x2::lane(tf, q);
-            torque_second[pr] = x2::lane(ts, q);
+            x2::store(force[pr], r.force, q);
+            x2::store(torque_first[pr], tf, q);
+            x2::store(torque_second[pr], ts, q);
             const double fn = r.normal_force[q];
             normal_force[pr] = fn;
-            const double f[3] = {r.force.x[q], r.force.y[q], r.force.z[q]};
-            const double b[3] = {acc.branch_x[kq], acc.branch_y[kq], acc.branch_z[kq]};
-            for (int a = 0; a < 3; ++a) {
-              cs[3 * a] += b[a] * f[0];
-              cs[3 * a + 1] += b[a] * f[1];
-              cs[3 * a + 2] += b[a] * f[2];
-            }
-            acc.friction_work += r.friction_work[q];
-            acc.damping_work += 0.0;
-            acc.normal_force_sum += fn;
-            acc.stiffness_sum += stiffness_d2[q];
             acc.touching += 1;
             if (!(ratio[q] <= acc.max_ratio) && !std::isnan(acc.max_ratio)) {
               acc.max_ratio = ratio[q];
@@ -489,6 +512,10 @@ void Simulation::compute_forces(double increment_dt) {
             flags[pr] = new_flags;
           }
         }
+      }
+      for (int m = 0; m < 13; ++m) {
+        cs[0][m] = sums[m][0];
+        cs[1][m] = sums[m][1];
       }
       if constexpr (Events) {
         auto& te = acc.tagged_events;
@@ -525,8 +552,12 @@ void Simulation::compute_forces(double increment_dt) {
       }
     }
     for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) acc.contact_sum(a, b) = cs[3 * a + b];
+      for (int b = 0; b < 3; ++b) acc.contact_sum(a, b) = cs[0][3 * a + b] + cs[1][3 * a + b];
     }
+    acc.friction_work = cs[0][9] + cs[1][9];
+    acc.damping_work = cs[0][10] + cs[1][10];
+    acc.normal_force_sum = cs[0][11] + cs[1][11];
+    acc.stiffness_sum = cs[0][12] + cs[1][12];
   }
 
   contact_sum_.setZero();
@@ -580,37 +611,59 @@ void Simulation::gather_kick(double half_dt) {
 
 #pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
   for (std::size_t c = 0; c < chunks; ++c) {
+    using namespace geom;
     detail::BodyChunk& acc = body_chunks_[c];
-    acc.kinetic_sum.setZero();
-    acc.kinetic_energy = 0.0;
+    double ks[6] = {0, 0, 0, 0, 0, 0};  // sum m v' (x) v': xx, xy, xz, yy, yz, zz
+    double kinetic = 0.0;
     double local_work = 0.0;
     const std::size_t end = std::min(n, (c + 1) * detail::k_body_chunk);
     for (std::size_t b = c * detail::k_body_chunk; b < end; ++b) {
-      Vec3 fb = Vec3::Zero();
-      Vec3 tb = Vec3::Zero();
+      double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
       for (std::int32_t k = first_begin[b]; k < first_begin[b + 1]; ++k) {
-        fb -= force[k];
-        tb += torque_first[k];
+        fx -= force[k].x();
+        fy -= force[k].y();
+        fz -= force[k].z();
+        tx += torque_first[k].x();
+        ty += torque_first[k].y();
+        tz += torque_first[k].z();
       }
       for (std::int32_t k = second_begin[b]; k < second_begin[b + 1]; ++k) {
         const std::int32_t pr = second_pairs[k];
-        fb += force[pr];
-        tb += torque_second[pr];
+        fx += force[pr].x();
+        fy += force[pr].y();
+        fz += force[pr].z();
+        tx += torque_second[pr].x();
+        ty += torque_second[pr].y();
+        tz += torque_second[pr].z();
       }
+      Vec3 fb(fx, fy, fz);
+      Vec3 tb(tx, ty, tz);
       f[b] = fb;
       t[b] = tb;
+      Vec3 vb = v[b];
+      Vec3 wb = w[b];
       if (half_dt > 0.0) {
         if (alpha > 0.0) {
-          local_work += detail::local_damping(fb, v[b], alpha, half_dt);
-          local_work += detail::local_damping(tb, w[b], alpha, half_dt);
+          local_work += detail::local_damping(fb, vb, alpha, half_dt);
+          local_work += detail::local_damping(tb, wb, alpha, half_dt);
         }
-        v[b] += (half_dt * im[b]) * fb;
-        w[b] += (half_dt * ii[b]) * tb;
+        vb = axpy3(vb, half_dt * im[b], fb);
+        wb = axpy3(wb, half_dt * ii[b], tb);
+        v[b] = vb;
+        w[b] = wb;
       }
-      const Vec3 vb = v[b];
-      acc.kinetic_sum.noalias() += mass[b] * (vb * vb.transpose());
-      acc.kinetic_energy += 0.5 * (mass[b] * vb.squaredNorm() + inertia[b] * w[b].squaredNorm());
+      const double m = mass[b];
+      const Vec3 mv = scale3(m, vb);
+      ks[0] += mv.x() * vb.x();
+      ks[1] += mv.x() * vb.y();
+      ks[2] += mv.x() * vb.z();
+      ks[3] += mv.y() * vb.y();
+      ks[4] += mv.y() * vb.z();
+      ks[5] += mv.z() * vb.z();
+      kinetic += 0.5 * (m * norm2(vb) + inertia[b] * norm2(wb));
     }
+    acc.kinetic_sum << ks[0], ks[1], ks[2], ks[1], ks[3], ks[4], ks[2], ks[4], ks[5];
+    acc.kinetic_energy = kinetic;
     acc.local_work = local_work;
   }
   kinetic_sum_.setZero();

@@ -62,12 +62,14 @@ struct BodyChunk {
 
 /// Cundall local damping: f_k -= alpha |f_k| sign(v_k); returns the work it dissipates over
 /// a (half) kick of duration h, alpha sum_k |f_k| |v_k| h, J.
+/// Branch-free (the sign of v is unpredictable): damp * sign(v) is exactly +-damp or +0.
 inline double local_damping(geom::Vec3& f, const geom::Vec3& v, double alpha, double h) {
   double work = 0.0;
   for (int k = 0; k < 3; ++k) {
     const double damp = alpha * std::abs(f[k]);
     work += damp * std::abs(v[k]) * h;
-    f[k] -= v[k] > 0.0 ? damp : (v[k] < 0.0 ? -damp : 0.0);
+    const double sign = static_cast<double>(static_cast<int>(v[k] > 0.0) - static_cast<int>(v[k] < 0.0));
+    f[k] -= damp * sign;
   }
   return work;
 }

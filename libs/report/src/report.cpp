@@ -580,11 +580,126 @@ class Builder {
 
   void tracks_section() {
     Section& s = section("tracks", "Single-contact tracks (Figs. 5–6)");
-    s.blocks.emplace_back(NotAvailable{
-        "Figs. 5–6 counterparts",
-        "no stage records single-contact tracks yet: no schema in data_schema/ holds the history of one contact from "
-        "creation to separation (the paper follows one contact from −ε11 = 40.9 % to 42.7 %), so there is no input to "
-        "draw them from"});
+    const InputFile* kin = get("kinematics");
+    if (kin == nullptr) {
+      s.blocks.emplace_back(NotAvailable{"Figs. 5–6 counterparts", missing("kinematics")});
+      return;
+    }
+    const io::Group root = kin->root();
+    if (!root.has("tracks") || root.open_group("tracks").integer_attribute("count") == 0) {
+      s.blocks.emplace_back(NotAvailable{
+          "Figs. 5–6 counterparts",
+          kin->name() + " has no /tracks: its triax input recorded no single-contact tracks (/tracks absent or "
+                        "track_count 0), so there is no contact life to draw"});
+      return;
+    }
+    const io::Group tracks = root.open_group("tracks");
+    std::vector<std::string> names;
+    for (const auto& c : tracks.children())
+      if (!tracks.is_dataset(c)) names.push_back(c);
+    auto numeric_less = [](const std::string& a, const std::string& b) {
+      return a.size() != b.size() ? a.size() < b.size() : a < b;
+    };
+    std::sort(names.begin(), names.end(), numeric_less);
+    if (names.empty()) {
+      s.blocks.emplace_back(NotAvailable{"Figs. 5–6 counterparts", kin->name() + " has an empty /tracks group"});
+      return;
+    }
+    Table t{"Tracked contacts: unfolded path length of the contact over each particle's surface (normalised by that "
+            "particle's radius) against the elapsed strain",
+            {"track", "particles", "−ε11 created → last sample", "samples", "slip segments", "path on p / R_p",
+             "path on q / R_q", "elapsed strain", "path on p / elapsed strain", "roll along mean direction / R_p",
+             "slip along mean direction / R_p", "censored"},
+            {},
+            {},
+            "Path: ∑|Δ body point| over the samples (the contact point in each particle's body frame). Roll and slip: "
+            "du_roll (Eq. 6) and the tangential du_rigid (Eq. 1) of each segment projected on the track's mean direction "
+            "of migration on p, summed. The paper's contact (−ε11 = 40.9 % to 42.7 %) has a normalised path of 0.256 "
+            "over an elapsed strain of 0.018 (more than 14 times)."};
+    FigureSpec fig6{"fig6_path_length", "Fig. 6 counterpart: unfolded path length on p / R_p vs elapsed strain",
+                    "elapsed strain", "path length / R", "elapsed_strain", "normalized_path_length", false, false, {}};
+    const auto chosen = spread(names.size(), options_.max_curves);
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const io::Group g = tracks.open_group(names[k]);
+      const auto ids = g.real_list_attribute("particle_id");
+      const auto radius = g.real_list_attribute("radius");
+      const auto strain = g.read<double>("strain");
+      const auto elapsed = g.read<double>("elapsed_strain");
+      const auto len = g.read<double>("normalized_path_length");
+      const auto sliding = g.read<std::uint8_t>("sliding");
+      const auto roll = g.read<double>("cumulative_roll_along");
+      const auto slip = g.read<double>("cumulative_slip_along");
+      const std::size_t n = strain.size();
+      if (n == 0 || len.size() != 2 * n || elapsed.size() != n) continue;
+      std::size_t slips = 0;
+      for (std::size_t i = 1; i < sliding.size(); ++i) slips += sliding[i] != 0 ? 1 : 0;
+      const double rp = radius.size() == 2 ? radius[0] : 0.0;
+      auto over_r = [&](const std::vector<double>& v) {
+        return v.size() == n && rp > 0 ? format_number(v.back() / rp, 3) : std::string("—");
+      };
+      t.rows.push_back({names[k],
+                        ids.size() == 2 ? format_count(static_cast<long long>(ids[0])) + ", " + format_count(static_cast<long long>(ids[1])) : "?",
+                        format_percent(strain.front(), 4) + " → " + format_percent(strain.back(), 4), std::to_string(n),
+                        std::to_string(slips) + " of " + std::to_string(n - 1), format_number(len[2 * (n - 1)], 3),
+                        format_number(len[2 * (n - 1) + 1], 3), format_number(elapsed.back(), 3),
+                        elapsed.back() > 0 ? format_number(len[2 * (n - 1)] / elapsed.back(), 3) : "—", over_r(roll),
+                        over_r(slip), g.integer_attribute("censored") ? "yes" : "no"});
+      if (std::find(chosen.begin(), chosen.end(), k) != chosen.end()) {
+        PlotSeries p{"track " + names[k], {}, {}, PlotSeries::Style::lines};
+        for (std::size_t i = 0; i < n; ++i) {
+          p.x.push_back(elapsed[i]);
+          p.y.push_back(len[2 * i]);
+        }
+        fig6.series.push_back(std::move(p));
+      }
+    }
+    if (t.rows.empty()) {
+      s.blocks.emplace_back(NotAvailable{"Figs. 5–6 counterparts", kin->name() + ": every /tracks group is empty"});
+      return;
+    }
+    s.blocks.emplace_back(std::move(t));
+    // Fig. 5: the longest track's path over p's surface, slip and non-slip segments apart.
+    const io::Group g0 = tracks.open_group(names.front());
+    const auto lat = g0.read<double>("latitude");
+    const auto lon = g0.read<double>("longitude");
+    const auto sliding0 = g0.read<std::uint8_t>("sliding");
+    const auto patch = g0.read<double>("contact_radius");
+    const auto radius0 = g0.real_list_attribute("radius");
+    FigureSpec fig5{"fig5_contact_path", "Fig. 5 counterpart: path of contact " + names.front() +
+                                             " on the surface of p (body frame)",
+                    "longitude (°)", "latitude (°)", "longitude_deg", "latitude_deg", false, false, {}};
+    PlotSeries path{"path", {}, {}, PlotSeries::Style::lines};
+    PlotSeries no_slip{"no slip", {}, {}, PlotSeries::Style::points};
+    PlotSeries slip{"slip", {}, {}, PlotSeries::Style::points};
+    const std::size_t n0 = sliding0.size();
+    double patch_min = 0, patch_max = 0;
+    for (std::size_t i = 0; i < n0 && 2 * i + 1 < lat.size() && 2 * i + 1 < lon.size(); ++i) {
+      path.x.push_back(lon[2 * i]);
+      path.y.push_back(lat[2 * i]);
+      if (i == 0) continue;  // sample 0 begins the first segment
+      auto& into = sliding0[i] != 0 ? slip : no_slip;
+      // A segment is marked at its midpoint.
+      into.x.push_back(0.5 * (lon[2 * i] + lon[2 * (i - 1)]));
+      into.y.push_back(0.5 * (lat[2 * i] + lat[2 * (i - 1)]));
+    }
+    for (std::size_t i = 0; i < patch.size(); ++i) {
+      patch_min = i == 0 ? patch[i] : std::min(patch_min, patch[i]);
+      patch_max = i == 0 ? patch[i] : std::max(patch_max, patch[i]);
+    }
+    fig5.series.push_back(std::move(path));
+    fig5.series.push_back(std::move(no_slip));
+    fig5.series.push_back(std::move(slip));
+    const double r0 = radius0.size() == 2 ? radius0[0] : 0.0;
+    figure(s, std::move(fig5),
+           "Fig. 5 counterpart: the contact point's direction in p's body frame (longitude, latitude), segments marked "
+           "as slip or no slip from the sliding flag; the contact patch radius ranges over " +
+               (r0 > 0 ? format_number(patch_min / r0, 3) + "–" + format_number(patch_max / r0, 3) + " R_p"
+                       : std::string("(radius unknown)")) +
+               " (/tracks/" + names.front() + "/contact_radius)");
+    figure(s, std::move(fig6),
+           "Fig. 6 counterpart: unfolded path length of each contact on p, normalised by R_p, vs elapsed strain (" +
+               std::to_string(std::min(names.size(), options_.max_curves)) + " of " + std::to_string(names.size()) +
+               " tracks)");
   }
 
   void fig7_section() {

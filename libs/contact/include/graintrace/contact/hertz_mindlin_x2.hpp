@@ -23,6 +23,10 @@ using v2l = decltype(v2d{} < v2d{});                    ///< two lane masks (all
   return reinterpret_cast<v2d>((mask & reinterpret_cast<v2l>(yes)) | (~mask & reinterpret_cast<v2l>(no)));
 }
 [[nodiscard]] inline v2d sqrt2(v2d a) { return reinterpret_cast<v2d>(_mm_sqrt_pd(reinterpret_cast<__m128d>(a))); }
+/// True when some lane of the mask is set.
+[[nodiscard]] inline bool any(v2l mask) { return _mm_movemask_pd(reinterpret_cast<__m128d>(mask)) != 0; }
+/// True when every lane of the mask is set.
+[[nodiscard]] inline bool all(v2l mask) { return _mm_movemask_pd(reinterpret_cast<__m128d>(mask)) == 3; }
 
 /// A pair of 3-vectors, one per lane.
 struct V3 {
@@ -32,6 +36,13 @@ struct V3 {
   return {v2d{a.x(), b.x()}, v2d{a.y(), b.y()}, v2d{a.z(), b.z()}};
 }
 [[nodiscard]] inline Vec3 lane(const V3& a, int k) { return {a.x[k], a.y[k], a.z[k]}; }
+/// Write lane k of a into out, component by component.
+inline void store(Vec3& out, const V3& a, int k) {
+  double* o = out.data();
+  o[0] = a.x[k];
+  o[1] = a.y[k];
+  o[2] = a.z[k];
+}
 // The same association as geom::dot3, cross3, scale3, add3, sub3, axpy3.
 [[nodiscard]] inline v2d dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 [[nodiscard]] inline V3 cross(const V3& a, const V3& b) {
@@ -88,12 +99,17 @@ struct PairResult {
   V3 t = in.tangential_force;
   {
     const V3& n0 = in.previous_normal;
+    // The divisions are only evaluated when some lane needs them (rare in quasi-static runs).
     const v2d e = 1.0 - dot(n0, n);
-    const v2d inv_one_plus_c = select(e < 1e-8, 0.5 * (1.0 + 0.5 * e), 1.0 / (2.0 - e));
+    const v2l small_turn = e < 1e-8;
+    v2d inv_one_plus_c = 0.5 * (1.0 + 0.5 * e);
+    if (!all(small_turn)) inv_one_plus_c = select(small_turn, inv_one_plus_c, 1.0 / (2.0 - e));
     t = axpy(t, -(dot(t, n) * inv_one_plus_c), add(n0, n));
     const v2d h = 0.5 * twirl;
     const v2d h2 = h * h;
-    const v2d inv = select(h2 < 1e-8, 1.0 - h2, 1.0 / (1.0 + h2));
+    const v2l small_twirl = h2 < 1e-8;
+    v2d inv = 1.0 - h2;
+    if (!all(small_twirl)) inv = select(small_twirl, inv, 1.0 / (1.0 + h2));
     const v2d cos_t = (1.0 - h2) * inv;
     const v2d sin_t = 2.0 * h * inv;
     t = add(scale(cos_t, t), scale(sin_t, cross(n, t)));
@@ -102,6 +118,8 @@ struct PairResult {
   t = select(fresh, V3{splat(0.0), splat(0.0), splat(0.0)}, t);
   // unloading: f_t *= a_new / a_old
   const v2l unloading = (in.previous_overlap > 0.0) & (overlap < in.previous_overlap);
+  // Computed for both lanes every time: about half the contacts unload in any step, so a
+  // branch on it would be mispredicted more often than the square root costs.
   t = scale(select(unloading, sqrt2(overlap / in.previous_overlap), splat(1.0)), t);
 
   const v2d a = sqrt2(in.effective_radius * overlap);
@@ -116,9 +134,12 @@ struct PairResult {
   const v2d cap = c.friction * fn;
   const v2d ft2 = ft.x * ft.x + ft.y * ft.y + ft.z * ft.z;
   const v2l sliding = ft2 > cap * cap;
-  const v2d ft_norm = sqrt2(ft2);
-  r.friction_work = select(sliding, cap * (ft_norm - cap) / kt, splat(0.0));
-  ft = scale(select(sliding, cap / ft_norm, splat(1.0)), ft);
+  r.friction_work = splat(0.0);
+  if (any(sliding)) {
+    const v2d ft_norm = sqrt2(ft2);
+    r.friction_work = select(sliding, cap * (ft_norm - cap) / kt, splat(0.0));
+    ft = scale(select(sliding, cap / ft_norm, splat(1.0)), ft);
+  }
 
   r.normal = n;
   r.overlap = overlap;
