@@ -34,9 +34,7 @@ int main(int argc, char** argv) {
       .real("relaxation_time", 2.0e-5, "s", "servo: time over which the stress error is removed")
       .real("max_strain_rate", 100.0, "s-1", "servo: bound on |L_ii| (fast while the packing is a gas)")
       .integer("check_interval", 2000, "", "steps between convergence checks and progress lines")
-      .integer("max_steps", 20000000, "", "give up (exit 3) after this many steps without converging")
-      .integer("steps", 1000, "", "fixed mode: steps to run")
-      .real("checkpoint_minutes", 10.0, "min", "wall time between checkpoints (OUTPUT.checkpoint; 0: none)");
+      .integer("max_steps", 20000000, "", "give up (exit 3) after this many steps without converging");
   return run_app(argc, argv, spec, [](AppContext& context) {
     const auto start = std::chrono::steady_clock::now();
     const Params& params = context.params;

@@ -69,9 +69,7 @@ int main(int argc, char** argv) {
       .real("snapshot_increment", 1.0e-5, "1", "-eps11 between the two snapshots of a pair")
       .real_list("track_window", {0.01, 0.011}, "1", "-eps11 [begin, end]: contacts created in it are tracked")
       .integer("track_count", 20, "", "contact tracks kept: the longest-lived of those created in the window (0: off)")
-      .integer("track_interval", 100, "", "steps between contact track samples")
-      .integer("steps", 1000, "", "fixed mode: steps to run")
-      .real("checkpoint_minutes", 10.0, "min", "wall time between checkpoints (OUTPUT.checkpoint; 0: none)");
+      .integer("track_interval", 100, "", "steps between contact track samples");
   return run_app(argc, argv, spec, [](AppContext& context) {
     const auto start = std::chrono::steady_clock::now();
     const Params& params = context.params;

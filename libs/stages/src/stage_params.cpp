@@ -20,7 +20,9 @@ void declare_engine_params(ParamTable& table, double friction_default) {
       .boolean("force_time_step", false, "accept a time_step above the stable limit")
       .real("skin", 0.2, "1", "Verlet skin as a fraction of the mean radius")
       .real("max_overlap_ratio", 0.05, "1", "blow-up guard: overlap / smaller radius")
-      .real("strong_force_ratio", 1.0, "1", "a contact is strong above this x the mean normal force");
+      .real("strong_force_ratio", 1.0, "1", "a contact is strong above this x the mean normal force")
+      .integer("steps", 1000, "", "fixed mode: steps to run")
+      .real("checkpoint_minutes", 10.0, "min", "wall time between checkpoints (OUTPUT.checkpoint; 0: none)");
 }
 
 void apply_contact_params(const Params& params, dem::System& system, const std::string& friction_key) {

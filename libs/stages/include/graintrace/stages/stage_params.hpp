@@ -8,7 +8,8 @@
 namespace graintrace::stages {
 
 /// Declares model, shear_modulus, poisson_ratio, friction (with `friction_default`),
-/// damping and integrator parameters.
+/// damping and integrator parameters, and the fixed-mode `steps` and `checkpoint_minutes`
+/// that both simulation stages take.
 void declare_engine_params(ParamTable& table, double friction_default);
 /// Applies the model and material parameters to a System; throws bad_input ("key '...'") for
 /// impossible values.
