@@ -28,6 +28,8 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # Warnings apply to our own targets only.
 add_library(graintrace_warnings INTERFACE)
 target_compile_options(graintrace_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# Same bits in every SIMD width (core/simd.hpp): never fuse a multiply and an add.
+add_compile_options(-ffp-contract=off)
 
 include(cmake/version.cmake)
 

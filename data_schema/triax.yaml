@@ -1,6 +1,6 @@
 # Output of a loading stage (gt-triax): the final state plus the records of the loading.
 schema: graintrace.triax
-version: 1
+version: 2
 extends: [graintrace.state]
 description: >
   The final state (state.yaml: it can be continued by another stage) plus what was recorded

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   spec.summary = "Isotropic compaction to a target mean stress (or a fixed-cell run of a small scene)";
   spec.min_inputs = 1;
   spec.max_inputs = 1;
-  stages::declare_engine_params(spec.params, 0.6);
+  stages::declare_engine_params(spec.params);
   spec.params.string("mode", "servo", "servo: compact to target_pressure; fixed: hold the cell and run `steps` steps")
       .real("target_pressure", 100.0e3, "Pa", "mean stress to reach (paper: 100 kPa)")
       .real("pressure_tolerance", 0.01, "1", "stop when |p - target| / target is below this")
@@ -49,11 +49,11 @@ int main(int argc, char** argv) {
 
     stages::Scene scene = stages::read_scene(context.inputs.front().string());
     dem::System& system = scene.system;
-    stages::apply_contact_params(params, system);
-    if (!scene.contacts.empty()) dem::restore_contacts(system, scene.contacts, true);
+    stages::apply_contact_law(params, scene.law, context.inputs.front().string(), system);
+    if (!scene.contacts.empty()) dem::restore_contacts(system, scene.contacts);
     dem::Simulation simulation(system, stages::simulation_options(params, context.threads));
     spdlog::info("{} particles, model {}, dt {:.4g} s ({:.3g} of the critical step), {} thread(s)",
-                 system.particles.size(), system.model, simulation.time_step(),
+                 system.particles.size(), contact::describe_law(system.law), simulation.time_step(),
                  simulation.time_step() / simulation.critical_time_step(), simulation.threads());
 
     dem::IsotropicServo servo({target, params.real("relaxation_time"), params.real("max_strain_rate")});

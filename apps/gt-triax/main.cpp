@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   spec.summary = "Triaxial compression at constant mean stress, with contact journal and snapshots";
   spec.min_inputs = 1;
   spec.max_inputs = 1;
-  stages::declare_engine_params(spec.params, 0.6);
+  stages::declare_engine_params(spec.params);
   spec.params.string("mode", "triaxial", "triaxial: constant-p compression; fixed: hold the cell for `steps` steps")
       .real("target_pressure", 100.0e3, "Pa", "mean stress held (paper: 100 kPa)")
       .real("inertial_number", 3.0e-4, "1",
@@ -93,14 +93,14 @@ int main(int argc, char** argv) {
       throw bad_input(context.inputs.front().string() + ": attribute /schema is graintrace.packing; gt-triax loads a "
                       "compacted state (run gt-compact first)");
     dem::System& system = scene.system;
-    stages::apply_contact_params(params, system);
-    dem::restore_contacts(system, scene.contacts, true);
+    stages::apply_contact_law(params, scene.law, context.inputs.front().string(), system);
+    dem::restore_contacts(system, scene.contacts);
     const geom::Mat3 reference = system.cell.lattice();  // strains count from the start of this loading
     dem::Simulation simulation(system, stages::simulation_options(params, context.threads));
     simulation.refresh();
 
     const double d50 = mass_median_diameter(system.particles);
-    const double m50 = system.contact_params.material.density * std::numbers::pi * d50 * d50 * d50 / 6;
+    const double m50 = system.density * std::numbers::pi * d50 * d50 * d50 / 6;
     double rate = params.real("axial_strain_rate");
     if (rate == 0) rate = params.real("inertial_number") / std::sqrt(m50 / (target * d50)) / 1.5;
     if (!(rate > 0)) throw bad_input("key 'axial_strain_rate': must be positive (or 0 to use inertial_number)");

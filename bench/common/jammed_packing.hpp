@@ -26,7 +26,7 @@ inline System compact_jammed() {
   gas.solid_fraction = 0.35;
   gas.seed = 2024;
   System system = random_gas(gas);
-  system.contact_params.friction = 0.0;
+  system.law.values["friction"] = 0.0;
   SimulationOptions options;
   options.local_damping = 0.7;
   options.threads = 1;
@@ -38,7 +38,7 @@ inline System compact_jammed() {
     sim.step(500);
     settled = std::abs(servo.relative_error()) < 0.01 ? settled + 1 : 0;
   }
-  system.contact_params.friction = 0.6;
+  system.law.values["friction"] = 0.6;
   system.cell.set_velocity_gradient(Mat3::Zero());
   const Diagnostics d = compute_diagnostics(system);
   std::fprintf(stderr, "compacted %lld spheres: p %.4g Pa, e %.4f, Z %.3f after %lld steps\n",

@@ -40,7 +40,7 @@ int export_lammps(const std::string& data_path, const std::string& params_path) 
   std::fprintf(data, "%zu atoms\n1 atom types\n\n", p.size());
   std::fprintf(data, "0 %.17g xlo xhi\n0 %.17g ylo yhi\n0 %.17g zlo zhi\n\nAtoms # sphere\n\n", h(0, 0), h(1, 1),
                h(2, 2));
-  const double density = s.contact_params.material.density;
+  const double density = s.density;
   for (std::size_t b = 0; b < p.size(); ++b) {
     const Vec3 x = s.cell.wrap(p.position[b]).position;
     std::fprintf(data, "%lld 1 %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(p.id[b] + 1),
@@ -49,16 +49,19 @@ int export_lammps(const std::string& data_path, const std::string& params_path) 
   std::fclose(data);
   std::FILE* params = std::fopen(params_path.c_str(), "w");
   if (params == nullptr) return 4;
-  const auto& m = s.contact_params.material;
+  const double shear_modulus = s.law.value("shear_modulus");
+  const double poisson_ratio = s.law.value("poisson_ratio");
+  const double young_modulus = 2.0 * shear_modulus * (1.0 + poisson_ratio);
+  const double friction = s.law.value("friction");
   std::fprintf(params, "# written by graintrace_lammps_side export\n");
   std::fprintf(params, "variable dt equal %.17g\n", sim.time_step());
   std::fprintf(params, "variable skin equal %.17g\n", sim.skin());
-  std::fprintf(params, "variable E equal %.17g\n", m.young_modulus());
-  std::fprintf(params, "variable nu equal %.17g\n", m.poisson_ratio);
-  std::fprintf(params, "variable mu equal %.17g\n", s.contact_params.friction);
+  std::fprintf(params, "variable E equal %.17g\n", young_modulus);
+  std::fprintf(params, "variable nu equal %.17g\n", poisson_ratio);
+  std::fprintf(params, "variable mu equal %.17g\n", friction);
   std::fclose(params);
   std::printf("exported %zu spheres: dt %.6g s, skin %.6g m, E %.6g Pa, nu %.3g, mu %.3g\n", p.size(), sim.time_step(),
-              sim.skin(), m.young_modulus(), m.poisson_ratio, s.contact_params.friction);
+              sim.skin(), young_modulus, poisson_ratio, friction);
   return 0;
 }
 

@@ -47,8 +47,8 @@ inline System compacted_packing(std::int64_t count, double pressure, std::uint64
   gas.seed = seed;
   gas.solid_fraction = 0.35;
   System system = random_gas(gas);
-  const double friction = system.contact_params.friction;
-  system.contact_params.friction = 0.0;
+  const double friction = system.law.values["friction"];
+  system.law.values["friction"] = 0.0;
   SimulationOptions options;
   options.local_damping = 0.7;
   options.threads = threads;
@@ -61,7 +61,7 @@ inline System compacted_packing(std::int64_t count, double pressure, std::uint64
     settled = std::abs(servo.relative_error()) < 0.01 ? settled + 1 : 0;
   }
   system.cell.set_velocity_gradient(Mat3::Zero());
-  system.contact_params.friction = friction;
+  system.law.values["friction"] = friction;
   return system;
 }
 

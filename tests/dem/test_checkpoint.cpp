@@ -239,8 +239,7 @@ TEST(Checkpoint, ImageHoldsPlainArrays) {
   EXPECT_EQ(image.reals.at("particles/position").size(), 3 * n);
   EXPECT_EQ(image.reals.at("particles/orientation").size(), 4 * n);
   EXPECT_EQ(image.reals.at("cell/lattice").size(), 9u);
-  EXPECT_EQ(image.reals.at("contacts/history/tangential_force").size(),
-            3 * image.integers.at("contacts/first").size());
+  EXPECT_EQ(image.reals.at("contacts/history").size(), 3 * image.integers.at("contacts/first").size());  // hertz_mindlin
   EXPECT_EQ(image.integers.at("simulation/started").at(0), 1);
 }
 

@@ -23,7 +23,7 @@ TEST(Impact, HeadOnHertzContactTimeAndMaxOverlapJohnson1pct_EnergyConserved0p1pc
   s.particles.velocity[0] = Vec3(0.5 * v, 0, 0);
   s.particles.velocity[1] = Vec3(-0.5 * v, 0, 0);
 
-  const auto c = graintrace::contact::HertzMindlinModel::prepare(s.contact_params);
+  const auto c = graintrace::contact::HertzMindlinModel::prepare(s.law);
   const double m_eff = 0.5 * s.particles.mass[0];
   const double r_eff = 0.5 * r;
   const double delta_max = std::pow(15.0 * m_eff * v * v / (16.0 * c.effective_young * std::sqrt(r_eff)), 0.4);

@@ -38,9 +38,11 @@ TEST(Kernel, ContactHistorySurvivesRebuildAndReorderExact) {
   // Reverse the particle rows by hand, then rebuild: rows (0, 1) now hold ids (1, 0), so the
   // pair's roles swap relative to the ids and its vectors change sign.
   s.particles.permute({1, 0});
-  for (auto& h : s.contacts.history) {
-    h.tangential_force = -h.tangential_force;
-    h.normal = -h.normal;
+  for (std::size_t pr = 0; pr < s.contacts.size(); ++pr) {
+    s.contacts.reverse(pr);  // the stored pair keeps its rows; reverse() flips its vectors as a role swap
+    std::swap(s.contacts.torque_first[pr], s.contacts.torque_second[pr]);  // (rows themselves unchanged)
+    const auto shift = image_shift(s.contacts.image[pr]);
+    s.contacts.image[pr] = image_index(-shift[0], -shift[1], -shift[2]);
   }
   sim.rebuild();
   const std::vector<ContactRecord> after = contact_records(s);

@@ -20,7 +20,7 @@ TEST(Stress, OneContactGivesBranchTimesForceOverVolumeExact1e12) {
   System s = two_spheres(cell, x1, x1 + (2.0 * r - delta) * n);
   Simulation sim(s, single_thread());
   sim.refresh();
-  const auto c = graintrace::contact::HertzMindlinModel::prepare(s.contact_params);
+  const auto c = graintrace::contact::HertzMindlinModel::prepare(s.law);
   const Vec3 l = s.particles.position[row_of(s, 1)] - s.particles.position[row_of(s, 0)];
   const double overlap = 2.0 * r - l.norm();
   const Vec3 f = graintrace::contact::HertzMindlinModel::normal_force(c, overlap, 0.5 * r) * l.normalized();

@@ -1,4 +1,6 @@
 // HDF5 layer: packing and state round trips, extendible tables, atomic outputs.
+#include "sample_state.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -101,6 +103,7 @@ TEST(H5, StateRoundTripValidates) {
     contacts.write("normal_force", std::vector<double>{0.1}, {1}, "N");
     contacts.write("tangential_force", std::vector<double>{0, 1e-3, 0}, {1, 3}, "N");
     contacts.write("sliding", std::vector<std::uint8_t>{1}, {1}, "");
+    graintrace::io::testing::write_sample_contact_law(root, 1);
     const io::Group sim = root.create_group("simulation");
     sim.set_attribute("step", std::int64_t{42});
     sim.set_attribute("time", 1e-3);

@@ -1,4 +1,6 @@
 // Schema checks: each mismatch gives one error naming file, dataset or attribute, found and expected.
+#include "sample_state.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -74,7 +76,7 @@ TEST(Schema, OtherKindIsRefusedWithBothNames) {
   const auto message = open_error(path, "graintrace.state");
   EXPECT_NE(message.find("kind.h5"), std::string::npos) << message;
   EXPECT_NE(message.find("graintrace.packing version 1"), std::string::npos) << message;
-  EXPECT_NE(message.find("expected graintrace.state version 1"), std::string::npos) << message;
+  EXPECT_NE(message.find("expected graintrace.state version 2"), std::string::npos) << message;
 }
 
 TEST(Schema, OtherVersionIsRefused) {
@@ -129,6 +131,7 @@ TEST(Schema, WrongShapeNamesFoundAndExpected) {
     contacts.write("normal_force", std::vector<double>(2, 0.0), {2}, "N");
     contacts.write("tangential_force", std::vector<double>(9, 0.0), {3, 3}, "N");  // 3 rows, C = 2
     contacts.write("sliding", std::vector<std::uint8_t>(2, 0), {2}, "");
+    graintrace::io::testing::write_sample_contact_law(root, 2);
     const io::Group sim = root.create_group("simulation");
     for (const char* name : {"stage", "contact_model"}) sim.set_attribute(name, std::string("x"));
     sim.set_attribute("step", std::int64_t{0});

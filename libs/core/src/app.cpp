@@ -65,7 +65,8 @@ int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void
   std::string params_help = "\nParameters (--params FILE or --set key=value):\n";
   for (const auto& p : spec.params.specs())
     params_help += "  " + p.name + " (" + std::string(param_type_name(p.type)) + (p.unit.empty() ? "" : ", " + p.unit) +
-                   ", default " + format_param(p.default_value) + "): " + p.description + "\n";
+                   (p.inherited ? ", default: the input's, else " : ", default ") + format_param(p.default_value) + "): " +
+                   p.description + "\n";
   cli.footer(params_help);
   try {
     cli.parse(argc, argv);

@@ -52,6 +52,12 @@ ParamTable& ParamTable::string_list(std::string name, std::vector<std::string> v
   return add({std::move(name), ParamType::string_list, std::move(value), "", std::move(description)});
 }
 
+ParamTable& ParamTable::inherited() {
+  if (specs_.empty()) throw std::logic_error("inherited() before any parameter");
+  specs_.back().inherited = true;
+  return *this;
+}
+
 const ParamSpec* ParamTable::find(std::string_view name) const {
   for (const auto& spec : specs_)
     if (spec.name == name) return &spec;
@@ -65,8 +71,9 @@ std::string ParamTable::describe_yaml() const {
     out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << spec.name << YAML::Key << "type"
         << YAML::Value << std::string(param_type_name(spec.type)) << YAML::Key << "default"
         << YAML::Value << format_param(spec.default_value) << YAML::Key << "unit" << YAML::Value
-        << spec.unit << YAML::Key << "description" << YAML::Value << spec.description
-        << YAML::EndMap;
+        << spec.unit << YAML::Key << "description" << YAML::Value << spec.description;
+    if (spec.inherited) out << YAML::Key << "inherited" << YAML::Value << true;
+    out << YAML::EndMap;
   }
   out << YAML::EndSeq;
   return out.c_str();
@@ -88,6 +95,7 @@ ParamTable ParamTable::from_describe_yaml(const std::string& text, const std::st
     spec.unit = item["unit"] ? item["unit"].as<std::string>() : "";
     spec.description = item["description"] ? item["description"].as<std::string>() : "";
     spec.default_value = convert_param(spec, YAML::Load(item["default"].as<std::string>()), source);
+    spec.inherited = item["inherited"] && item["inherited"].as<bool>();
     table.add(std::move(spec));
   }
   return table;
@@ -169,7 +177,9 @@ Params Params::resolve(const ParamTable& table, const YAML::Node& given, const s
                        const std::vector<std::string>& overrides) {
   Params params;
   params.source_ = source;
-  for (const auto& spec : table.specs()) params.values_[spec.name] = spec.default_value;
+  for (const auto& spec : table.specs()) {
+    if (!spec.inherited) params.values_[spec.name] = spec.default_value;
+  }
   if (given && !given.IsNull()) {
     if (!given.IsMap()) throw bad_input(yaml_where(source, given) + ": parameters must be a mapping of key: value");
     for (const auto& item : given) {
@@ -217,7 +227,7 @@ Params Params::resolve_file(const ParamTable& table, const std::string& path,
 
 const ParamValue& Params::at(const std::string& name) const {
   const auto it = values_.find(name);
-  if (it == values_.end()) throw std::logic_error("parameter not declared: " + name);
+  if (it == values_.end()) throw std::logic_error("parameter not declared or not given (inherited): " + name);
   return it->second;
 }
 std::int64_t Params::integer(const std::string& name) const { return std::get<std::int64_t>(at(name)); }

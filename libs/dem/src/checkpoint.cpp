@@ -176,7 +176,7 @@ struct CheckpointAccess {
     io.integer("system/model_index", model);
     if (model != static_cast<std::int64_t>(sim.model_index_)) {
       throw bad_input("kernel image: contact model index " + std::to_string(model) + " differs from this run's '" +
-                      sys.model + "' (index " + std::to_string(sim.model_index_) + ")");
+                      sys.law.model + "' (index " + std::to_string(sim.model_index_) + ")");
     }
     auto count = static_cast<std::int64_t>(p.size());
     io.integer("particles/count", count);
@@ -215,23 +215,13 @@ struct CheckpointAccess {
     io.integers("contacts/second", c.second, pairs);
     io.integers("contacts/image", c.image, pairs);
     io.integers("contacts/flags", c.flags, pairs);
-    std::vector<Vec3> tangential(pairs);
-    std::vector<Vec3> normal(pairs);
-    std::vector<double> overlap(pairs);
-    if (io.writing()) {
-      for (std::size_t k = 0; k < pairs; ++k) {
-        tangential[k] = c.history[k].tangential_force;
-        normal[k] = c.history[k].normal;
-        overlap[k] = c.history[k].overlap;
-      }
+    if (!io.writing() && c.history_width() == 0 && pairs > 0) {
+      throw bad_input("kernel image: the contact store has no history layout (set the contact law first)");
     }
-    io.vec3s("contacts/history/tangential_force", tangential, pairs);
-    io.vec3s("contacts/history/normal", normal, pairs);
-    io.reals("contacts/history/overlap", overlap, pairs);
-    if (!io.writing()) {
-      c.history.resize(pairs);
-      for (std::size_t k = 0; k < pairs; ++k) c.history[k] = {tangential[k], normal[k], overlap[k]};
-    }
+    io.vec3s("contacts/normal", c.normal, pairs);
+    io.reals("contacts/overlap", c.overlap, pairs);
+    io.reals("contacts/history", c.history, pairs * c.history_width());
+    io.reals("contacts/normal_stiffness", c.normal_stiffness, pairs);
     io.vec3s("contacts/force", c.force, pairs);
     io.vec3s("contacts/torque_first", c.torque_first, pairs);
     io.vec3s("contacts/torque_second", c.torque_second, pairs);
@@ -246,15 +236,9 @@ struct CheckpointAccess {
     io.integers("contacts/second_pairs", c.second_pairs, index_rows == 0 ? 0 : pairs);
 
     // Model parameters, clock and energy ledger.
-    contact::ContactParams& cp = sys.contact_params;
-    io.real("contact_params/shear_modulus", cp.material.shear_modulus);
-    io.real("contact_params/poisson_ratio", cp.material.poisson_ratio);
-    io.real("contact_params/density", cp.material.density);
-    io.real("contact_params/friction", cp.friction);
-    io.real("contact_params/normal_damping_ratio", cp.normal_damping_ratio);
-    io.real("contact_params/tangential_damping_ratio", cp.tangential_damping_ratio);
-    io.real("contact_params/linear_normal_stiffness", cp.linear_normal_stiffness);
-    io.real("contact_params/linear_tangential_stiffness", cp.linear_tangential_stiffness);
+    // Every parameter of the law, by name (the model itself is checked by the caller).
+    for (auto& [name, value] : sys.law.values) io.real("law/" + name, value);
+    io.real("system/density", sys.density);
     io.integer("system/step", sys.step);
     io.real("system/time", sys.time);
     EnergyLedger& e = sys.energy;
@@ -264,6 +248,8 @@ struct CheckpointAccess {
     io.real("energy/friction_work", e.friction_work);
     io.real("energy/damping_work", e.damping_work);
     io.real("energy/local_damping_work", e.local_damping_work);
+    io.real("energy/body_damping_work", e.body_damping_work);
+    io.real("energy/rescale_work", e.rescale_work);
 
     // Simulation: time step, neighbour-build reference, counters, last-evaluation results.
     io.real("simulation/time_step", sim.dt_);
@@ -290,6 +276,10 @@ struct CheckpointAccess {
     io.real("simulation/step_friction_work", sim.step_friction_work_);
     io.real("simulation/step_damping_work", sim.step_damping_work_);
     io.real("simulation/step_local_damping_work", sim.step_local_damping_work_);
+    io.real("simulation/step_rescale_work", sim.step_rescale_work_);
+    io.real("simulation/step_body_damping_work", sim.step_body_damping_work_);
+    io.reals("simulation/body_damping_rate", sim.body_damping_rate_,
+             io.writing() ? sim.body_damping_rate_.size() : io.length("simulation/body_damping_rate"));
 
     // Everything else the kernel holds is derived from the above and recomputed here.
     if (!io.writing()) sim.refresh_derived();

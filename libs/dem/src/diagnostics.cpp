@@ -20,16 +20,18 @@ Vec3 branch_of(const System& s, std::size_t pr) {
 }  // namespace
 
 contact::ElasticEnergy elastic_energy(const System& system) {
-  const std::size_t index = contact::find_model(system.model);
+  const std::size_t index = contact::find_model(system.law.model);
   return contact::dispatch_model(index, [&]<class Model>(Model) {
-    const auto constants = Model::prepare(system.contact_params);
+    const auto constants = Model::prepare(system.law);
     contact::ElasticEnergy total;
+    typename Model::template History<double> h;
     const ContactStore& c = system.contacts;
     for (std::size_t pr = 0; pr < c.size(); ++pr) {
       if (!c.touching(pr)) continue;
       const double ri = system.particles.radius[static_cast<std::size_t>(c.first[pr])];
       const double rj = system.particles.radius[static_cast<std::size_t>(c.second[pr])];
-      const contact::ElasticEnergy e = Model::elastic_energy(constants, c.history[pr], ri * rj / (ri + rj));
+      std::copy_n(c.history_of(pr), c.history_width(), reinterpret_cast<double*>(&h));
+      const contact::ElasticEnergy e = Model::elastic_energy(constants, h, c.overlap[pr], ri * rj / (ri + rj));
       total.normal += e.normal;
       total.tangential += e.tangential;
     }
@@ -143,10 +145,11 @@ Diagnostics compute_diagnostics(const System& system, const DiagnosticsOptions& 
   const EnergyLedger& ledger = system.energy;
   d.boundary_work = ledger.boundary_work;
   d.friction_work = ledger.friction_work;
-  d.damping_work = ledger.damping_work + ledger.local_damping_work;
+  d.damping_work = ledger.damping_work + ledger.local_damping_work + ledger.body_damping_work;
+  d.rescale_work = ledger.rescale_work;
   const double kinetic = d.translational_kinetic_energy + d.rotational_kinetic_energy;
   const double elastic = e.normal + e.tangential;
-  d.energy_balance_error = ledger.initial_energy + ledger.boundary_work - (kinetic + elastic + d.friction_work + d.damping_work);
+  d.energy_balance_error = ledger.initial_energy + ledger.boundary_work - (kinetic + elastic + d.friction_work + d.damping_work + d.rescale_work);
   const double scale = std::max(std::abs(ledger.initial_energy) + std::abs(ledger.boundary_work), elastic);
   d.relative_energy_error = scale > 0.0 ? d.energy_balance_error / scale : 0.0;
   d.kinetic_to_elastic = elastic > 0.0 ? kinetic / elastic : 0.0;
@@ -154,7 +157,7 @@ Diagnostics compute_diagnostics(const System& system, const DiagnosticsOptions& 
   if (n > 0) {
     std::nth_element(diameters.begin(), diameters.begin() + static_cast<std::ptrdiff_t>(n / 2), diameters.end());
     d.median_diameter = diameters[n / 2];
-    const double mass = geom::sphere_mass(0.5 * d.median_diameter, system.contact_params.material.density);
+    const double mass = geom::sphere_mass(0.5 * d.median_diameter, system.density);
     const Mat3& l = system.cell.velocity_gradient();
     const double shear_rate = std::abs(l(0, 0) - l(2, 2));
     d.inertial_number = d.pressure > 0.0 ? shear_rate * std::sqrt(mass / (d.pressure * d.median_diameter)) : 0.0;

@@ -19,29 +19,18 @@ namespace {
 
 /// Reorder every per-pair array so that pair k of the result is pair order[k] of the input.
 void permute_pairs(ContactStore& s, const std::vector<std::int32_t>& order) {
-  ContactStore out;
-  out.resize(order.size());
+  ContactStore out = s;  // same layout
   for (std::size_t k = 0; k < order.size(); ++k) {
     const auto o = static_cast<std::size_t>(order[k]);
     out.first[k] = s.first[o];
     out.second[k] = s.second[o];
     out.image[k] = s.image[o];
-    out.history[k] = s.history[o];
-    out.force[k] = s.force[o];
-    out.torque_first[k] = s.torque_first[o];
-    out.torque_second[k] = s.torque_second[o];
-    out.normal_force[k] = s.normal_force[o];
-    out.flags[k] = s.flags[o];
+    out.copy_state(s, o, k);
   }
-  s.first.swap(out.first);
-  s.second.swap(out.second);
-  s.image.swap(out.image);
-  s.history.swap(out.history);
-  s.force.swap(out.force);
-  s.torque_first.swap(out.torque_first);
-  s.torque_second.swap(out.torque_second);
-  s.normal_force.swap(out.normal_force);
-  s.flags.swap(out.flags);
+  out.first_begin.swap(s.first_begin);
+  out.second_begin.swap(s.second_begin);
+  out.second_pairs.swap(s.second_pairs);
+  s = std::move(out);
 }
 
 /// Order of the pairs sorted by (first, second).
@@ -121,12 +110,7 @@ void Simulation::build_neighbours() {
       if (a > b) {
         // Swap roles: vectors defined as "first on second" or "first to second" change sign.
         std::swap(a, b);
-        s.history[pr].tangential_force = -s.history[pr].tangential_force;
-        s.history[pr].normal = -s.history[pr].normal;
-        s.force[pr] = -s.force[pr];
-        std::swap(s.torque_first[pr], s.torque_second[pr]);
-        const Vec3i shift = image_shift(s.image[pr]);
-        s.image[pr] = image_index(-shift[0], -shift[1], -shift[2]);
+        s.reverse(pr);
       }
       s.first[pr] = a;
       s.second[pr] = b;
@@ -211,6 +195,7 @@ void Simulation::build_neighbours() {
 
   // 6. Merge the history of the old list into the new one.
   ContactStore next;
+  next.set_history_layout(s.history_fields());
   next.resize(new_first.size());
   next.first.swap(new_first);
   next.second.swap(new_second);
@@ -225,12 +210,7 @@ void Simulation::build_neighbours() {
       };
       while (o < old_count && key_less(o)) ++o;
       if (o < old_count && s.first[o] == next.first[k] && s.second[o] == next.second[k]) {
-        next.history[k] = s.history[o];
-        next.force[k] = s.force[o];
-        next.torque_first[k] = s.torque_first[o];
-        next.torque_second[k] = s.torque_second[o];
-        next.normal_force[k] = s.normal_force[o];
-        next.flags[k] = s.flags[o];
+        next.copy_state(s, o, k);
         ++o;
       }
     }

@@ -26,7 +26,7 @@ System random_gas(const RandomGasOptions& o) {
   std::sort(radii.begin(), radii.end(), std::greater<>());
   const double side = std::cbrt(solid / o.solid_fraction);
   System system;
-  system.model = o.model;
+  system.set_law(contact::make_law(o.model, {}, "random gas"));
   system.cell = geom::PeriodicCell::box(side, side, side);
 
   const int bins = std::max(1, static_cast<int>(side / (2.0 * o.max_radius)));

@@ -2,6 +2,8 @@
 #include <graintrace/dem/contact_store.hpp>
 #include <graintrace/dem/particles.hpp>
 
+#include <algorithm>
+
 namespace graintrace::dem {
 
 std::size_t Particles::add(std::int64_t particle_id, double particle_radius, double particle_mass,
@@ -44,18 +46,59 @@ void Particles::permute(const std::vector<std::int32_t>& order) {
   apply_order(torque, order);
 }
 
-void ContactStore::clear() { resize(0); first_begin.clear(); second_begin.clear(); second_pairs.clear(); }
+void ContactStore::set_history_layout(std::span<const contact::HistoryField> fields) {
+  clear();
+  history_fields_ = fields;
+  history_fields_width_ = contact::history_width(fields);
+}
+
+void ContactStore::clear() {
+  resize(0);
+  first_begin.clear();
+  second_begin.clear();
+  second_pairs.clear();
+}
 
 void ContactStore::resize(std::size_t n) {
   first.resize(n, 0);
   second.resize(n, 0);
   image.resize(n, image_index(0, 0, 0));
-  history.resize(n);
+  normal.resize(n, geom::Vec3::Zero());
+  overlap.resize(n, 0.0);
+  history.resize(n * history_fields_width_, 0.0);
   force.resize(n, geom::Vec3::Zero());
   torque_first.resize(n, geom::Vec3::Zero());
   torque_second.resize(n, geom::Vec3::Zero());
   normal_force.resize(n, 0.0);
+  normal_stiffness.resize(n, 0.0);
   flags.resize(n, 0);
+}
+
+void ContactStore::copy_state(const ContactStore& from, std::size_t o, std::size_t k) {
+  normal[k] = from.normal[o];
+  overlap[k] = from.overlap[o];
+  std::copy_n(from.history_of(o), history_fields_width_, history_of(k));
+  force[k] = from.force[o];
+  torque_first[k] = from.torque_first[o];
+  torque_second[k] = from.torque_second[o];
+  normal_force[k] = from.normal_force[o];
+  normal_stiffness[k] = from.normal_stiffness[o];
+  flags[k] = from.flags[o];
+}
+
+void ContactStore::reverse(std::size_t k) {
+  normal[k] = -normal[k];
+  force[k] = -force[k];
+  std::swap(torque_first[k], torque_second[k]);
+  const geom::Vec3i shift = image_shift(image[k]);
+  image[k] = image_index(-shift[0], -shift[1], -shift[2]);
+  double* h = history_of(k);
+  for (const contact::HistoryField& f : history_fields_) {
+    if (f.odd) {
+      for (int c = 0; c < f.width; ++c) h[c] = -h[c];
+    }
+    h += f.width;
+  }
 }
 
 }  // namespace graintrace::dem

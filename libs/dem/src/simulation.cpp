@@ -2,11 +2,11 @@
 // the force loop templated on the contact model and on whether events are recorded, the
 // deterministic gather, energy bookkeeping and blow-up detection. The neighbour search lives
 // in neighbour.cpp.
-#include <graintrace/contact/hertz_mindlin_x2.hpp>
 #include <graintrace/contact/registry.hpp>
 #include <graintrace/core/error.hpp>
 #include <graintrace/dem/diagnostics.hpp>
 #include <graintrace/dem/simulation.hpp>
+#include <graintrace/geom/vec3_ops.hpp>
 #include "simulation_detail.hpp"
 
 #include <omp.h>
@@ -21,11 +21,16 @@
 
 namespace graintrace::dem {
 
-using contact::ContactHistory;
-using contact::ContactOutput;
 
 Simulation::Simulation(System& system, SimulationOptions options) : sys_(system), options_(options) {
-  model_index_ = contact::find_model(sys_.model);
+  model_index_ = contact::find_model(sys_.law.model);
+  const contact::ModelInfo& model = contact::k_models[model_index_];
+  if (sys_.contacts.history_width() != model.history_width) {
+    if (sys_.contacts.size() != 0) {
+      throw bad_input("simulation: the contact store holds history for another model than '" + sys_.law.model + "'");
+    }
+    sys_.contacts.set_history_layout(model.history);
+  }
   if (!sys_.shapes.spheres_only()) {
     throw bad_input("simulation: the shape table holds non-sphere shapes; the kernel simulates spheres only so far");
   }
@@ -44,6 +49,12 @@ Simulation::Simulation(System& system, SimulationOptions options) : sys_(system)
     }
   }
   threads_ = options_.threads > 0 ? options_.threads : omp_get_max_threads();
+#if GRAINTRACE_SIMD_SSE2
+  width_ = options_.vector_kernel ? std::min(2, model.max_lanes) : 1;
+#else
+  width_ = 1;
+#endif
+  body_damping_ratio_ = sys_.law.value("body_damping_ratio");
   update_caches();
   double mean_radius = 0.0;
   for (double r : p.radius) mean_radius += r;
@@ -97,10 +108,9 @@ void Simulation::update_pair_constants() {
 
 double Simulation::critical_time_step() const {
   double max_overlap = 0.0;
-  for (const ContactHistory& h : sys_.contacts.history) max_overlap = std::max(max_overlap, h.overlap);
+  for (double overlap : sys_.contacts.overlap) max_overlap = std::max(max_overlap, overlap);
   return contact::dispatch_model(model_index_, [&]<class Model>(Model) {
-    return Model::critical_time_step(Model::prepare(sys_.contact_params), sys_.contact_params, min_radius_, min_mass_,
-                                     max_overlap);
+    return Model::critical_time_step(Model::prepare(sys_.law), min_radius_, min_mass_, sys_.density, max_overlap);
   });
 }
 
@@ -110,7 +120,7 @@ void Simulation::set_time_step(double dt, bool force) {
   if (dt > critical && !force) {
     std::ostringstream msg;
     msg << "simulation: time step " << dt << " s exceeds the stable limit " << critical << " s of model '"
-        << sys_.model << "' (pass force to override)";
+        << sys_.law.model << "' (set force_time_step: true to accept it)";
     throw bad_input(msg.str());
   }
   dt_ = dt;
@@ -197,6 +207,8 @@ void Simulation::run(std::int64_t count) {
     e.friction_work += step_friction_work_;
     e.damping_work += step_damping_work_;
     e.local_damping_work += step_local_damping_work_;
+    e.body_damping_work += step_body_damping_work_;
+    e.rescale_work += step_rescale_work_;
     ++sys_.step;
     sys_.time += dt_;
     check_health(options_.check_interval > 0 && sys_.step % options_.check_interval == 0);
@@ -214,6 +226,8 @@ void Simulation::kick_drift(double dt) {
   sys_.cell.advance(dt);
   const Mat3 deformation = sys_.cell.lattice() * build_inverse_lattice_;
   const double alpha = options_.local_damping;
+  const bool body_damping = body_damping_ratio_ > 0.0;
+  const double* rate = body_damping_rate_.data();
   const std::size_t chunks = (n + detail::k_body_chunk - 1) / detail::k_body_chunk;
   body_chunks_.resize(chunks);
 
@@ -234,6 +248,7 @@ void Simulation::kick_drift(double dt) {
     using namespace geom;
     detail::BodyChunk& acc = body_chunks_[c];
     acc.local_work = 0.0;
+    acc.body_work = 0.0;
     acc.max_drift2 = 0.0;
     const std::size_t end = std::min(n, (c + 1) * detail::k_body_chunk);
     for (std::size_t b = c * detail::k_body_chunk; b < end; ++b) {
@@ -243,6 +258,7 @@ void Simulation::kick_drift(double dt) {
         acc.local_work += detail::local_damping(fb, v[b], alpha, half);
         acc.local_work += detail::local_damping(tb, w[b], alpha, half);
       }
+      if (body_damping) acc.body_work += detail::body_damping(fb, v[b], p.mass[b] * rate[b], half);
       const Vec3 vb = axpy3(v[b], half * im[b], fb);
       const Vec3 wb = axpy3(w[b], half * ii[b], tb);
       v[b] = vb;
@@ -267,11 +283,14 @@ void Simulation::kick_drift(double dt) {
     }
   }
   double work = 0.0;
+  double body_work = 0.0;
   for (std::size_t c = 0; c < chunks; ++c) {
     work += body_chunks_[c].local_work;
+    body_work += body_chunks_[c].body_work;
     max_drift2_ = std::max(max_drift2_, body_chunks_[c].max_drift2);
   }
   step_local_damping_work_ = work;
+  step_body_damping_work_ = body_work;
 }
 
 bool Simulation::needs_rebuild() const {
@@ -282,7 +301,56 @@ bool Simulation::needs_rebuild() const {
 
 template <class Model, bool Events>
 void Simulation::compute_forces(double increment_dt) {
-  const typename Model::Constants constants = Model::prepare(sys_.contact_params);
+#if GRAINTRACE_SIMD_SSE2
+  if constexpr (Model::max_lanes >= 2) {
+    if (width_ == 2) return force_loop<Model, Events, 2>(increment_dt);
+  }
+#endif
+  force_loop<Model, Events, 1>(increment_dt);
+}
+
+namespace {
+
+/// The number type of a force-loop width.
+template <int W>
+struct LaneType;
+template <>
+struct LaneType<1> {
+  using type = double;
+};
+#if GRAINTRACE_SIMD_SSE2
+template <>
+struct LaneType<2> {
+  using type = simd::f64x2;
+};
+#endif
+
+/// Index of each sum the force loop accumulates per chunk.
+enum PairSum : int {
+  k_sum_lf = 0,             ///< l (x) f, row-major: 9 entries
+  k_sum_friction = 9,       ///< friction work, J
+  k_sum_rescale = 10,       ///< rescale work, J
+  k_sum_damping = 11,       ///< viscous damping work, J
+  k_sum_normal_force = 12,  ///< sum of f_n, N
+  k_sum_stiffness = 13,     ///< sum of k_n |l|^2, N m
+  k_sum_count = 14,
+};
+/// Partial sums per chunk: touching pair k (in chunk order) adds to partial sum k mod 4 in
+/// every width, and the four are added in one fixed order, so the bits do not depend on it.
+constexpr int k_partials = 4;
+
+}  // namespace
+
+template <class Model, bool Events, int W>
+void Simulation::force_loop(double increment_dt) {
+  using T = typename LaneType<W>::type;
+  using History = typename Model::template History<T>;
+  constexpr std::size_t k_width = contact::history_width(Model::history_fields);
+  static_assert(sizeof(History) == k_width * sizeof(T), "History<T> must be its fields, in numbers of type T");
+  constexpr int k_groups = k_partials / W;  // vector partial sums: lane q of sums[g] is partial g W + q
+
+  const typename Model::Constants constants = Model::prepare(sys_.law);
+  const contact::ViscousDamping::Constants damping = contact::ViscousDamping::prepare(sys_.law);
   ContactStore& s = sys_.contacts;
   const Particles& p = sys_.particles;
   const std::size_t np = s.size();
@@ -299,269 +367,218 @@ void Simulation::compute_forces(double increment_dt) {
   const std::int32_t* first = s.first.data();
   const std::int32_t* second = s.second.data();
   const std::uint8_t* image = s.image.data();
-  ContactHistory* history = s.history.data();
+  Vec3* normal = s.normal.data();
+  double* overlap = s.overlap.data();
+  double* history = s.history.data();
   Vec3* force = s.force.data();
   Vec3* torque_first = s.torque_first.data();
   Vec3* torque_second = s.torque_second.data();
   double* normal_force = s.normal_force.data();
+  double* normal_stiffness = s.normal_stiffness.data();
   std::uint8_t* flags = s.flags.data();
   const Vec3* x = p.position.data();
   const Vec3* v = p.velocity.data();
   const Vec3* w = p.angular_velocity.data();
   const double* radius = p.radius.data();
   const std::int64_t* ids = p.id.data();
-
   const detail::PairConstants* pair_constants = pair_constants_.data();
   const bool affine = !l.isZero(0.0);
-#if GRAINTRACE_HAVE_X2
-  constexpr bool k_has_x2 = std::is_same_v<Model, contact::HertzMindlinModel>;
-#else
-  constexpr bool k_has_x2 = false;
-#endif
-  const bool use_x2 = k_has_x2 && options_.vector_kernel && sys_.contact_params.normal_damping_ratio == 0.0 &&
-                      sys_.contact_params.tangential_damping_ratio == 0.0;
 
 #pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
   for (std::size_t c = 0; c < chunks; ++c) {
     using namespace geom;
     detail::PairChunk& acc = pair_chunks_[c];
     acc.reset();
-    // The chunk's sums (l (x) f row-major, friction work, damping work, normal force,
-    // k_n |l|^2) in two interleaved partial sums, over its even- and odd-numbered touching
-    // pairs: the two lanes of the 2-lane path, added at the end in the same way on both paths.
-    double cs[2][13] = {};
-
-    // Everything after the model for one touching pair on the scalar path: torques, stores, the
-    // chunk's sums, flags and events (the 2-lane path below repeats it lane by lane, in the
-    // same order, so that both paths give the same bits).
-    auto finish = [&](std::size_t pr, std::int32_t i, std::int32_t j, const Vec3& branch, double d2, const Vec3& n,
-                      double overlap, const Vec3& f, double fn, double kn, double friction_work, double damping_work,
-                      bool sliding) {
-      const Vec3 n_cross_f = cross3(n, f);
-      force[pr] = f;
-      torque_first[pr] = scale3(-(radius[i] - 0.5 * overlap), n_cross_f);
-      torque_second[pr] = scale3(-(radius[j] - 0.5 * overlap), n_cross_f);
-      normal_force[pr] = fn;
-      double* sum = cs[acc.touching & 1];
-      for (int a = 0; a < 3; ++a) {
-        sum[3 * a] += branch[a] * f.x();
-        sum[3 * a + 1] += branch[a] * f.y();
-        sum[3 * a + 2] += branch[a] * f.z();
-      }
-      sum[9] += friction_work;
-      sum[10] += damping_work;
-      sum[11] += fn;
-      sum[12] += kn * d2;
-      acc.touching += 1;
-      const double ratio = overlap * pair_constants[pr].inverse_min_radius;
-      if (!(ratio <= acc.max_ratio) && !std::isnan(acc.max_ratio)) {  // larger, or the first NaN
-        acc.max_ratio = ratio;
-        acc.max_pair = static_cast<std::int64_t>(pr);
-      }
-      std::uint8_t new_flags = k_touching | (sliding ? k_sliding : 0);
-      if constexpr (Events) {
-        const bool strong = fn > strong_threshold;
-        if (strong) new_flags |= k_strong;
-        if (!(flags[pr] & k_touching)) {
-          acc.events.push_back({ContactEventKind::created, event_step, event_time, ids[i], ids[j], fn, n});
-        } else if (strong != ((flags[pr] & k_strong) != 0)) {
-          acc.events.push_back({strong ? ContactEventKind::became_strong : ContactEventKind::became_weak, event_step,
-                                event_time, ids[i], ids[j], fn, n});
-        }
-      }
-      flags[pr] = new_flags;
-    };
-
     const std::size_t begin = c * detail::k_pair_chunk;
     const std::size_t end = std::min(np, (c + 1) * detail::k_pair_chunk);
+    if constexpr (Events) acc.tagged_events.clear();
+    auto tag = [&](std::size_t pr, const ContactEvent& e) { acc.tagged_events.emplace_back(pr, e); };
+    (void)tag;
 
-    // A listed pair that is not touching: clear its force, flags and overlap (event: broken).
-    auto separate = [&](std::size_t pr, std::int32_t i, std::int32_t j, auto&& emit) {
-      if (flags[pr] != 0) {
+    // Pass 1: distance test; touching pairs go to a compact list with their branch vectors.
+    // A listed pair that is not touching has its force, flags and overlap cleared (event: broken).
+    acc.touching_pairs.resize(end - begin + 1);
+    acc.branch_x.resize(end - begin + 1);
+    acc.branch_y.resize(end - begin + 1);
+    acc.branch_z.resize(end - begin + 1);
+    acc.distance2.resize(end - begin + 1);
+    std::size_t count = 0;
+    for (std::size_t pr = begin; pr < end; ++pr) {
+      const std::int32_t i = first[pr];
+      const std::int32_t j = second[pr];
+      const Vec3 branch = sub3(add3(x[j], offsets[image[pr]]), x[i]);
+      const double contact_distance = radius[i] + radius[j];
+      const double d2 = norm2(branch);
+      // Branch-free compaction (whether a listed pair touches is unpredictable): every pair
+      // is written at `count`, which only advances for touching ones.
+      const bool touching = d2 < contact_distance * contact_distance;
+      acc.touching_pairs[count] = static_cast<std::int32_t>(pr);
+      acc.branch_x[count] = branch.x();
+      acc.branch_y[count] = branch.y();
+      acc.branch_z[count] = branch.z();
+      acc.distance2[count] = d2;
+      count += static_cast<std::size_t>(touching);
+      // Rarely true: a pair that stopped touching, or holds a stale overlap.
+      if (static_cast<int>(!touching) & (static_cast<int>(flags[pr] != 0) | static_cast<int>(overlap[pr] != 0.0))) {
+        if (flags[pr] != 0) {
+          if constexpr (Events) {
+            if (flags[pr] & k_touching) {
+              tag(pr, ContactEvent{ContactEventKind::broken, event_step, event_time, ids[i], ids[j], normal_force[pr],
+                                   normal[pr]});
+            }
+          }
+          force[pr].setZero();
+          torque_first[pr].setZero();
+          torque_second[pr].setZero();
+          normal_stiffness[pr] = 0.0;
+          flags[pr] = 0;
+        }
+        overlap[pr] = 0.0;
+      }
+    }
+    const std::size_t pass1_events = Events ? acc.tagged_events.size() : 0;
+
+    // Pass 2: W touching pairs at a time (a short last group repeats its last pair).
+    T sums[k_groups][k_sum_count];
+    for (auto& group : sums) {
+      for (T& value : group) value = simd::splat<T>(0.0);
+    }
+    std::size_t group_index = 0;
+    for (std::size_t k = 0; k < count; k += W, ++group_index) {
+      const int lanes = static_cast<int>(std::min<std::size_t>(W, count - k));
+      std::size_t pr[W];
+      std::size_t slot[W];
+      for (int q = 0; q < W; ++q) {
+        slot[q] = k + static_cast<std::size_t>(std::min(q, lanes - 1));
+        pr[q] = static_cast<std::size_t>(acc.touching_pairs[slot[q]]);
+      }
+      contact::PairInput<T> in{};
+      T d2 = simd::splat<T>(0.0);
+      for (int q = 0; q < W; ++q) {
+        const std::size_t a = pr[q];
+        const std::int32_t i = first[a];
+        const std::int32_t j = second[a];
+        const std::size_t t = slot[q];
+        simd::set_lane(in.branch.x, q, acc.branch_x[t]);
+        simd::set_lane(in.branch.y, q, acc.branch_y[t]);
+        simd::set_lane(in.branch.z, q, acc.branch_z[t]);
+        simd::set_lane(d2, q, acc.distance2[t]);
+        const Vec3 dv = sub3(v[j], v[i]);
+        simd::set_lane(in.centre_velocity.x, q, dv.x());
+        simd::set_lane(in.centre_velocity.y, q, dv.y());
+        simd::set_lane(in.centre_velocity.z, q, dv.z());
+        simd::set_lane(in.omega_first.x, q, w[i].x());
+        simd::set_lane(in.omega_first.y, q, w[i].y());
+        simd::set_lane(in.omega_first.z, q, w[i].z());
+        simd::set_lane(in.omega_second.x, q, w[j].x());
+        simd::set_lane(in.omega_second.y, q, w[j].y());
+        simd::set_lane(in.omega_second.z, q, w[j].z());
+        simd::set_lane(in.radius_first, q, radius[i]);
+        simd::set_lane(in.radius_second, q, radius[j]);
+        simd::set_lane(in.effective_radius, q, pair_constants[a].effective_radius);
+        simd::set_lane(in.effective_mass, q, pair_constants[a].effective_mass);
+        simd::set_lane(in.previous_normal.x, q, normal[a].x());
+        simd::set_lane(in.previous_normal.y, q, normal[a].y());
+        simd::set_lane(in.previous_normal.z, q, normal[a].z());
+        simd::set_lane(in.previous_overlap, q, overlap[a]);
+      }
+      in.distance = simd::sqrt(d2);
+      if (affine) {
+        const simd::V3<T>& b = in.branch;
+        in.centre_velocity = simd::add(in.centre_velocity, simd::V3<T>{l(0, 0) * b.x + l(0, 1) * b.y + l(0, 2) * b.z,
+                                                                        l(1, 0) * b.x + l(1, 1) * b.y + l(1, 2) * b.z,
+                                                                        l(2, 0) * b.x + l(2, 1) * b.y + l(2, 2) * b.z});
+      }
+      const contact::PairKinematics<T> kin = contact::make_pair_kinematics(in, increment_dt);
+      History h;
+      const double* rows[W];
+      double* out_rows[W];
+      for (int q = 0; q < W; ++q) {
+        rows[q] = history + pr[q] * k_width;
+        out_rows[q] = history + pr[q] * k_width;
+      }
+      simd::gather_records(reinterpret_cast<T*>(&h), rows, k_width);
+      contact::ModelOutput<T> out = Model::evaluate(constants, kin, h);
+      const T damping_work = contact::ViscousDamping::apply(damping, kin, out);
+      simd::scatter_records(reinterpret_cast<const T*>(&h), out_rows, k_width, lanes);
+
+      const simd::V3<T> n_cross_f = simd::cross(kin.normal, out.force);
+      const simd::V3<T> tf = simd::scale(-(in.radius_first - 0.5 * kin.overlap), n_cross_f);
+      const simd::V3<T> ts = simd::scale(-(in.radius_second - 0.5 * kin.overlap), n_cross_f);
+      {
+        const simd::V3<T>& b = in.branch;
+        const simd::V3<T>& f = out.force;
+        const T terms[k_sum_count] = {b.x * f.x, b.x * f.y, b.x * f.z, b.y * f.x, b.y * f.y, b.y * f.z, b.z * f.x,
+                                      b.z * f.y, b.z * f.z, out.friction_work, out.rescale_work, damping_work,
+                                      out.normal_force, out.normal_stiffness * d2};
+        T* group = sums[group_index % k_groups];
+        if (lanes == W) {
+          for (int m = 0; m < k_sum_count; ++m) group[m] = group[m] + terms[m];
+        } else {
+          for (int m = 0; m < k_sum_count; ++m) {
+            for (int q = 0; q < lanes; ++q) simd::set_lane(group[m], q, simd::lane(group[m], q) + simd::lane(terms[m], q));
+          }
+        }
+      }
+      const T ratio_factor = kin.overlap;
+      for (int q = 0; q < lanes; ++q) {
+        const std::size_t a = pr[q];
+        normal[a] = Vec3(simd::lane(kin.normal.x, q), simd::lane(kin.normal.y, q), simd::lane(kin.normal.z, q));
+        overlap[a] = simd::lane(kin.overlap, q);
+        force[a] = Vec3(simd::lane(out.force.x, q), simd::lane(out.force.y, q), simd::lane(out.force.z, q));
+        torque_first[a] = Vec3(simd::lane(tf.x, q), simd::lane(tf.y, q), simd::lane(tf.z, q));
+        torque_second[a] = Vec3(simd::lane(ts.x, q), simd::lane(ts.y, q), simd::lane(ts.z, q));
+        const double fn = simd::lane(out.normal_force, q);
+        normal_force[a] = fn;
+        normal_stiffness[a] = simd::lane(out.normal_stiffness, q);
+        acc.touching += 1;
+        const double ratio = simd::lane(ratio_factor, q) * pair_constants[a].inverse_min_radius;
+        if (!(ratio <= acc.max_ratio) && !std::isnan(acc.max_ratio)) {  // larger, or the first NaN
+          acc.max_ratio = ratio;
+          acc.max_pair = static_cast<std::int64_t>(a);
+        }
+        const bool sliding = simd::lane(out.sliding, q);
+        std::uint8_t new_flags = k_touching | (sliding ? k_sliding : 0);
         if constexpr (Events) {
-          if (flags[pr] & k_touching) {
-            emit(pr, ContactEvent{ContactEventKind::broken, event_step, event_time, ids[i], ids[j], normal_force[pr],
-                                  history[pr].normal});
+          const bool strong = fn > strong_threshold;
+          if (strong) new_flags |= k_strong;
+          if (!(flags[a] & k_touching)) {
+            tag(a, {ContactEventKind::created, event_step, event_time, ids[first[a]], ids[second[a]], fn, normal[a]});
+          } else if (strong != ((flags[a] & k_strong) != 0)) {
+            tag(a, {strong ? ContactEventKind::became_strong : ContactEventKind::became_weak, event_step, event_time,
+                    ids[first[a]], ids[second[a]], fn, normal[a]});
           }
         }
-        force[pr].setZero();
-        torque_first[pr].setZero();
-        torque_second[pr].setZero();
-        flags[pr] = 0;
-        history[pr].overlap = 0.0;
-      } else if (history[pr].overlap != 0.0) {
-        history[pr].overlap = 0.0;
-      }
-    };
-
-#if GRAINTRACE_HAVE_X2
-    if (use_x2) {
-      namespace x2 = contact::x2;
-      // Pass 1: distance test; touching pairs go to a compact list with their branch vectors.
-      acc.touching_pairs.resize(end - begin + 1);
-      acc.branch_x.resize(end - begin + 1);
-      acc.branch_y.resize(end - begin + 1);
-      acc.branch_z.resize(end - begin + 1);
-      acc.distance2.resize(end - begin + 1);
-      if constexpr (Events) acc.tagged_events.clear();
-      auto tag = [&](std::size_t pr, const ContactEvent& e) { acc.tagged_events.emplace_back(pr, e); };
-      std::size_t count = 0;
-      for (std::size_t pr = begin; pr < end; ++pr) {
-        const std::int32_t i = first[pr];
-        const std::int32_t j = second[pr];
-        const Vec3 branch = sub3(add3(x[j], offsets[image[pr]]), x[i]);
-        const double contact_distance = radius[i] + radius[j];
-        const double d2 = norm2(branch);
-        // Branch-free compaction (whether a listed pair touches is unpredictable): every pair
-        // is written at `count`, which only advances for touching ones.
-        const bool touching = d2 < contact_distance * contact_distance;
-        acc.touching_pairs[count] = static_cast<std::int32_t>(pr);
-        acc.branch_x[count] = branch.x();
-        acc.branch_y[count] = branch.y();
-        acc.branch_z[count] = branch.z();
-        acc.distance2[count] = d2;
-        count += static_cast<std::size_t>(touching);
-        // Rarely true: a pair that stopped touching, or holds a stale overlap.
-        if (static_cast<int>(!touching) & (static_cast<int>(flags[pr] != 0) | static_cast<int>(history[pr].overlap != 0.0))) {
-          separate(pr, i, j, tag);
-        }
-      }
-      const std::size_t pass1_events = Events ? acc.tagged_events.size() : 0;
-      x2::v2d sums[13];
-      for (int m = 0; m < 13; ++m) sums[m] = x2::splat(0.0);
-      // Pass 2: two touching pairs per step (an odd last one runs in both lanes).
-      for (std::size_t k = 0; k < count; k += 2) {
-        const int lanes = k + 1 < count ? 2 : 1;
-        const std::size_t k1 = k + static_cast<std::size_t>(lanes - 1);
-        const auto pr0 = static_cast<std::size_t>(acc.touching_pairs[k]);
-        const auto pr1 = static_cast<std::size_t>(acc.touching_pairs[k1]);
-        const std::int32_t i0 = first[pr0], i1 = first[pr1];
-        const std::int32_t j0 = second[pr0], j1 = second[pr1];
-        const ContactHistory& h0 = history[pr0];
-        const ContactHistory& h1 = history[pr1];
-        x2::PairInput in;
-        in.branch = {x2::v2d{acc.branch_x[k], acc.branch_x[k1]}, x2::v2d{acc.branch_y[k], acc.branch_y[k1]},
-                     x2::v2d{acc.branch_z[k], acc.branch_z[k1]}};
-        const x2::v2d d2 = x2::v2d{acc.distance2[k], acc.distance2[k1]};
-        in.distance = x2::sqrt2(d2);
-        in.centre_velocity = x2::sub(x2::load(v[j0], v[j1]), x2::load(v[i0], v[i1]));
-        if (affine) {
-          const x2::V3& b = in.branch;
-          in.centre_velocity = x2::add(in.centre_velocity, x2::V3{l(0, 0) * b.x + l(0, 1) * b.y + l(0, 2) * b.z,
-                                                                  l(1, 0) * b.x + l(1, 1) * b.y + l(1, 2) * b.z,
-                                                                  l(2, 0) * b.x + l(2, 1) * b.y + l(2, 2) * b.z});
-        }
-        in.omega_first = x2::load(w[i0], w[i1]);
-        in.omega_second = x2::load(w[j0], w[j1]);
-        in.radius_first = x2::v2d{radius[i0], radius[i1]};
-        in.radius_second = x2::v2d{radius[j0], radius[j1]};
-        in.effective_radius = x2::v2d{pair_constants[pr0].effective_radius, pair_constants[pr1].effective_radius};
-        in.tangential_force = x2::load(h0.tangential_force, h1.tangential_force);
-        in.previous_normal = x2::load(h0.normal, h1.normal);
-        in.previous_overlap = x2::v2d{h0.overlap, h1.overlap};
-        if constexpr (k_has_x2) {
-          const x2::PairResult r = x2::hertz_mindlin(constants, in, increment_dt);
-          const x2::V3 n_cross_f = x2::cross(r.normal, r.force);
-          const x2::V3 tf = x2::scale(-(in.radius_first - 0.5 * r.overlap), n_cross_f);
-          const x2::V3 ts = x2::scale(-(in.radius_second - 0.5 * r.overlap), n_cross_f);
-          const x2::v2d stiffness_d2 = r.normal_stiffness * d2;
-          {
-            const x2::V3& b = in.branch;
-            const x2::v2d terms[13] = {b.x * r.force.x, b.x * r.force.y, b.x * r.force.z, b.y * r.force.x,
-                                       b.y * r.force.y, b.y * r.force.z, b.z * r.force.x, b.z * r.force.y,
-                                       b.z * r.force.z, r.friction_work, x2::splat(0.0), r.normal_force,
-                                       stiffness_d2};
-            // Lane q adds to partial sum (touching index parity): lane 0 is even here because
-            // the touching pairs are taken two by two from the chunk's first.
-            if (lanes == 2) {
-              for (int m = 0; m < 13; ++m) sums[m] += terms[m];
-            } else {
-              for (int m = 0; m < 13; ++m) sums[m][0] += terms[m][0];
-            }
-          }
-          const x2::v2d ratio = r.overlap * x2::v2d{pair_constants[pr0].inverse_min_radius,
-                                                    pair_constants[pr1].inverse_min_radius};
-          for (int q = 0; q < lanes; ++q) {
-            const std::size_t pr = q == 0 ? pr0 : pr1;
-            ContactHistory& h = history[pr];
-            x2::store(h.tangential_force, r.tangential_force, q);
-            x2::store(h.normal, r.normal, q);
-            h.overlap = r.overlap[q];
-            x2::store(force[pr], r.force, q);
-            x2::store(torque_first[pr], tf, q);
-            x2::store(torque_second[pr], ts, q);
-            const double fn = r.normal_force[q];
-            normal_force[pr] = fn;
-            acc.touching += 1;
-            if (!(ratio[q] <= acc.max_ratio) && !std::isnan(acc.max_ratio)) {
-              acc.max_ratio = ratio[q];
-              acc.max_pair = static_cast<std::int64_t>(pr);
-            }
-            std::uint8_t new_flags = k_touching | (r.sliding[q] != 0 ? k_sliding : 0);
-            if constexpr (Events) {
-              const bool strong = fn > strong_threshold;
-              if (strong) new_flags |= k_strong;
-              if (!(flags[pr] & k_touching)) {
-                tag(pr, {ContactEventKind::created, event_step, event_time, ids[first[pr]], ids[second[pr]], fn,
-                         h.normal});
-              } else if (strong != ((flags[pr] & k_strong) != 0)) {
-                tag(pr, {strong ? ContactEventKind::became_strong : ContactEventKind::became_weak, event_step,
-                         event_time, ids[first[pr]], ids[second[pr]], fn, h.normal});
-              }
-            }
-            flags[pr] = new_flags;
-          }
-        }
-      }
-      for (int m = 0; m < 13; ++m) {
-        cs[0][m] = sums[m][0];
-        cs[1][m] = sums[m][1];
-      }
-      if constexpr (Events) {
-        auto& te = acc.tagged_events;
-        std::inplace_merge(te.begin(), te.begin() + static_cast<std::ptrdiff_t>(pass1_events), te.end(),
-                           [](const auto& a, const auto& b) { return a.first < b.first; });
-        for (const auto& [pr, e] : te) acc.events.push_back(e);
-      }
-    } else
-#endif
-    {
-      auto emit = [&](std::size_t, const ContactEvent& e) { acc.events.push_back(e); };
-      for (std::size_t pr = begin; pr < end; ++pr) {
-        const std::int32_t i = first[pr];
-        const std::int32_t j = second[pr];
-        const Vec3 branch = sub3(add3(x[j], offsets[image[pr]]), x[i]);
-        const double ri = radius[i];
-        const double rj = radius[j];
-        const double contact_distance = ri + rj;
-        const double d2 = norm2(branch);
-        if (d2 >= contact_distance * contact_distance) {
-          separate(pr, i, j, emit);
-          continue;
-        }
-        Vec3 centre_velocity = sub3(v[j], v[i]);
-        if (affine) centre_velocity = add3(centre_velocity, mul3(l, branch));
-        ContactHistory& h = history[pr];
-        const detail::PairConstants& pc = pair_constants[pr];
-        const contact::ContactKinematics kin =
-            contact::make_pair_kinematics(branch, std::sqrt(d2), centre_velocity, w[i], w[j], ri, rj,
-                                          pc.effective_radius, pc.effective_mass, increment_dt);
-        const ContactOutput out = Model::evaluate(constants, kin, h);
-        finish(pr, i, j, branch, d2, kin.normal, kin.overlap, out.force, out.normal_force, out.normal_stiffness,
-               out.friction_work, out.damping_work, out.sliding);
+        flags[a] = new_flags;
       }
     }
+    double partial[k_partials][k_sum_count];
+    for (int g = 0; g < k_groups; ++g) {
+      for (int q = 0; q < W; ++q) {
+        for (int m = 0; m < k_sum_count; ++m) partial[g * W + q][m] = simd::lane(sums[g][m], q);
+      }
+    }
+    double total[k_sum_count];
+    for (int m = 0; m < k_sum_count; ++m) total[m] = (partial[0][m] + partial[1][m]) + (partial[2][m] + partial[3][m]);
     for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) acc.contact_sum(a, b) = cs[0][3 * a + b] + cs[1][3 * a + b];
+      for (int b = 0; b < 3; ++b) acc.contact_sum(a, b) = total[k_sum_lf + 3 * a + b];
     }
-    acc.friction_work = cs[0][9] + cs[1][9];
-    acc.damping_work = cs[0][10] + cs[1][10];
-    acc.normal_force_sum = cs[0][11] + cs[1][11];
-    acc.stiffness_sum = cs[0][12] + cs[1][12];
+    acc.friction_work = total[k_sum_friction];
+    acc.rescale_work = total[k_sum_rescale];
+    acc.damping_work = total[k_sum_damping];
+    acc.normal_force_sum = total[k_sum_normal_force];
+    acc.stiffness_sum = total[k_sum_stiffness];
+    if constexpr (Events) {
+      auto& te = acc.tagged_events;
+      std::inplace_merge(te.begin(), te.begin() + static_cast<std::ptrdiff_t>(pass1_events), te.end(),
+                         [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (const auto& [pair, e] : te) acc.events.push_back(e);
+    }
   }
 
   contact_sum_.setZero();
   step_friction_work_ = 0.0;
+  step_rescale_work_ = 0.0;
   step_damping_work_ = 0.0;
   max_overlap_ratio_ = 0.0;
   max_overlap_pair_ = -1;
@@ -573,6 +590,7 @@ void Simulation::compute_forces(double increment_dt) {
     const detail::PairChunk& acc = pair_chunks_[c];
     contact_sum_ += acc.contact_sum;
     step_friction_work_ += acc.friction_work;
+    step_rescale_work_ += acc.rescale_work;
     step_damping_work_ += acc.damping_work;
     normal_sum += acc.normal_force_sum;
     stiffness_sum_ += acc.stiffness_sum;
@@ -608,6 +626,11 @@ void Simulation::gather_kick(double half_dt) {
   const Vec3* force = s.force.data();
   const Vec3* torque_first = s.torque_first.data();
   const Vec3* torque_second = s.torque_second.data();
+  const double* kn = s.normal_stiffness.data();
+  const bool body_damping = body_damping_ratio_ > 0.0;
+  body_damping_rate_.resize(n, 0.0);
+  double* rate = body_damping_rate_.data();
+  const double two_beta = 2.0 * body_damping_ratio_;
 
 #pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
   for (std::size_t c = 0; c < chunks; ++c) {
@@ -616,10 +639,13 @@ void Simulation::gather_kick(double half_dt) {
     double ks[6] = {0, 0, 0, 0, 0, 0};  // sum m v' (x) v': xx, xy, xz, yy, yz, zz
     double kinetic = 0.0;
     double local_work = 0.0;
+    double body_work = 0.0;
     const std::size_t end = std::min(n, (c + 1) * detail::k_body_chunk);
     for (std::size_t b = c * detail::k_body_chunk; b < end; ++b) {
       double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
+      double stiffness = 0.0;
       for (std::int32_t k = first_begin[b]; k < first_begin[b + 1]; ++k) {
+        stiffness += kn[k];
         fx -= force[k].x();
         fy -= force[k].y();
         fz -= force[k].z();
@@ -629,6 +655,7 @@ void Simulation::gather_kick(double half_dt) {
       }
       for (std::int32_t k = second_begin[b]; k < second_begin[b + 1]; ++k) {
         const std::int32_t pr = second_pairs[k];
+        stiffness += kn[pr];
         fx += force[pr].x();
         fy += force[pr].y();
         fz += force[pr].z();
@@ -642,11 +669,13 @@ void Simulation::gather_kick(double half_dt) {
       t[b] = tb;
       Vec3 vb = v[b];
       Vec3 wb = w[b];
+      if (body_damping) rate[b] = two_beta * std::sqrt(stiffness * im[b]);  // c_b / m_b, 1/s
       if (half_dt > 0.0) {
         if (alpha > 0.0) {
           local_work += detail::local_damping(fb, vb, alpha, half_dt);
           local_work += detail::local_damping(tb, wb, alpha, half_dt);
         }
+        if (body_damping) body_work += detail::body_damping(fb, vb, mass[b] * rate[b], half_dt);
         vb = axpy3(vb, half_dt * im[b], fb);
         wb = axpy3(wb, half_dt * ii[b], tb);
         v[b] = vb;
@@ -665,16 +694,20 @@ void Simulation::gather_kick(double half_dt) {
     acc.kinetic_sum << ks[0], ks[1], ks[2], ks[1], ks[3], ks[4], ks[2], ks[4], ks[5];
     acc.kinetic_energy = kinetic;
     acc.local_work = local_work;
+    acc.body_work = body_work;
   }
   kinetic_sum_.setZero();
   kinetic_energy_ = 0.0;
   double work = 0.0;
+  double body_work = 0.0;
   for (std::size_t c = 0; c < chunks; ++c) {
     kinetic_sum_ += body_chunks_[c].kinetic_sum;
     kinetic_energy_ += body_chunks_[c].kinetic_energy;
     work += body_chunks_[c].local_work;
+    body_work += body_chunks_[c].body_work;
   }
   step_local_damping_work_ += work;
+  step_body_damping_work_ += body_work;
 }
 
 void Simulation::check_health(bool full_scan) {

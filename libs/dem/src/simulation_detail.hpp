@@ -27,6 +27,7 @@ struct PairConstants {
 struct PairChunk {
   geom::Mat3 contact_sum;          ///< sum l (x) f, N m
   double friction_work;            ///< J
+  double rescale_work;             ///< J
   double damping_work;             ///< J
   double normal_force_sum;         ///< N
   double stiffness_sum;            ///< sum k_n |l|^2, N m
@@ -34,14 +35,15 @@ struct PairChunk {
   double max_ratio;                ///< largest overlap / smaller radius
   std::int64_t max_pair;           ///< the pair holding it
   std::vector<ContactEvent> events;///< events of this chunk, in pair order
-  // Scratch of the 2-lane path: the chunk's touching pairs with their branch vectors, and
-  // events tagged by pair (the two passes emit them out of pair order; merged at the end).
+  // Scratch: the chunk's touching pairs with their branch vectors, and events tagged by pair
+  // (the two passes emit them out of pair order; merged at the end).
   std::vector<std::int32_t> touching_pairs;
   std::vector<double> branch_x, branch_y, branch_z, distance2;
   std::vector<std::pair<std::size_t, ContactEvent>> tagged_events;
   void reset() {
     contact_sum.setZero();
     friction_work = 0.0;
+    rescale_work = 0.0;
     damping_work = 0.0;
     normal_force_sum = 0.0;
     stiffness_sum = 0.0;
@@ -57,6 +59,7 @@ struct BodyChunk {
   geom::Mat3 kinetic_sum;   ///< sum m v' (x) v', J
   double kinetic_energy;    ///< J
   double local_work;        ///< local damping dissipation, J
+  double body_work;         ///< body damping dissipation, J
   double max_drift2;        ///< largest squared non-affine displacement since the build, m^2
 };
 
@@ -72,6 +75,13 @@ inline double local_damping(geom::Vec3& f, const geom::Vec3& v, double alpha, do
     f[k] -= damp * sign;
   }
   return work;
+}
+
+/// Body damping of a translational fluctuation: f -= c v; returns the work it dissipates over a
+/// (half) kick of duration h, c |v|^2 h, J.
+inline double body_damping(geom::Vec3& f, const geom::Vec3& v, double coefficient, double h) {
+  f -= coefficient * v;
+  return coefficient * v.squaredNorm() * h;
 }
 
 }  // namespace graintrace::dem::detail

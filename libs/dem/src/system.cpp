@@ -1,5 +1,5 @@
-// System helpers: adding spheres, exporting the touching contacts by stable id and seeding
-// contact history from records (see system.hpp).
+// System helpers: the contact law, adding spheres, exporting the touching contacts by stable
+// id and seeding contacts from records (see system.hpp).
 #include <graintrace/contact/registry.hpp>
 #include <graintrace/core/error.hpp>
 #include <graintrace/dem/system.hpp>
@@ -10,18 +10,39 @@
 
 namespace graintrace::dem {
 
+void System::set_law(contact::ContactLaw new_law) {
+  const std::size_t index = contact::find_model(new_law.model);
+  law = std::move(new_law);
+  contacts.set_history_layout(contact::k_models[index].history);
+}
+
 std::size_t System::add_sphere(std::int64_t particle_id, double radius, const Vec3& position) {
-  const double density = contact_params.material.density;
   return particles.add(particle_id, radius, geom::sphere_mass(radius, density), geom::sphere_inertia(radius, density),
                        position, 0);
 }
 
+namespace {
+
+/// Negate the odd fields of a history record (the pair's roles exchanged).
+void reverse_record(std::span<const contact::HistoryField> fields, double* h) {
+  for (const contact::HistoryField& f : fields) {
+    if (f.odd) {
+      for (int c = 0; c < f.width; ++c) h[c] = -h[c];
+    }
+    h += f.width;
+  }
+}
+
+}  // namespace
+
 std::vector<ContactRecord> contact_records(const System& system) {
-  const std::size_t index = contact::find_model(system.model);
+  const std::size_t index = contact::find_model(system.law.model);
   return contact::dispatch_model(index, [&]<class Model>(Model) {
-    const auto constants = Model::prepare(system.contact_params);
+    using History = typename Model::template History<double>;
+    const auto constants = Model::prepare(system.law);
     const ContactStore& c = system.contacts;
     const Particles& p = system.particles;
+    const std::size_t width = c.history_width();
     std::vector<ContactRecord> records;
     for (std::size_t pr = 0; pr < c.size(); ++pr) {
       if (!c.touching(pr)) continue;
@@ -30,11 +51,14 @@ std::vector<ContactRecord> contact_records(const System& system) {
       ContactRecord r;
       Vec3i image = image_shift(c.image[pr]);
       r.branch = p.position[j] + system.cell.image_offset(image) - p.position[i];
-      r.normal = c.history[pr].normal;
-      r.overlap = c.history[pr].overlap;
+      r.normal = c.normal[pr];
+      r.overlap = c.overlap[pr];
       r.normal_force = c.normal_force[pr];
       r.force = c.force[pr];
-      r.tangential_force = c.history[pr].tangential_force;
+      r.history.assign(c.history_of(pr), c.history_of(pr) + width);
+      History h;
+      std::copy_n(c.history_of(pr), width, reinterpret_cast<double*>(&h));
+      r.tangential_force = Model::tangential_force(h);
       const double reff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
       const double kt = Model::tangential_stiffness(constants, r.overlap, reff);
       r.tangential_displacement = kt > 0.0 ? Vec3(-r.tangential_force / kt) : Vec3(Vec3::Zero());
@@ -49,9 +73,10 @@ std::vector<ContactRecord> contact_records(const System& system) {
         r.force = -r.force;
         r.tangential_force = -r.tangential_force;
         r.tangential_displacement = -r.tangential_displacement;
+        reverse_record(c.history_fields(), r.history.data());
       }
       r.image = image;
-      records.push_back(r);
+      records.push_back(std::move(r));
     }
     std::sort(records.begin(), records.end(), [](const ContactRecord& a, const ContactRecord& b) {
       return a.first_id != b.first_id ? a.first_id < b.first_id : a.second_id < b.second_id;
@@ -60,61 +85,62 @@ std::vector<ContactRecord> contact_records(const System& system) {
   });
 }
 
-void restore_contacts(System& system, const std::vector<ContactRecord>& records, bool use_force) {
-  const std::size_t index = contact::find_model(system.model);
-  contact::dispatch_model(index, [&]<class Model>(Model) {
-    const auto constants = Model::prepare(system.contact_params);
-    const Particles& p = system.particles;
-    std::unordered_map<std::int64_t, std::int32_t> row;
-    for (std::size_t b = 0; b < p.size(); ++b) row[p.id[b]] = static_cast<std::int32_t>(b);
-    ContactStore& c = system.contacts;
-    c.clear();
-    c.resize(records.size());
-    for (std::size_t k = 0; k < records.size(); ++k) {
-      const ContactRecord& r = records[k];
-      const auto fi = row.find(r.first_id);
-      const auto fj = row.find(r.second_id);
-      if (fi == row.end() || fj == row.end()) {
-        throw bad_input("contact history: contact (" + std::to_string(r.first_id) + ", " + std::to_string(r.second_id) +
-                        ") names a particle id that is not in the system");
-      }
-      std::int32_t i = fi->second;
-      std::int32_t j = fj->second;
-      double sign = 1.0;
-      if (i > j) {
-        std::swap(i, j);
-        sign = -1.0;
-      }
-      const double ri = p.radius[static_cast<std::size_t>(i)];
-      const double rj = p.radius[static_cast<std::size_t>(j)];
-      const double kt = Model::tangential_stiffness(constants, r.overlap, ri * rj / (ri + rj));
-      c.first[k] = i;
-      c.second[k] = j;
-      c.history[k].normal = sign * r.normal;
-      c.history[k].overlap = r.overlap;
-      c.history[k].tangential_force = sign * (use_force ? r.tangential_force : Vec3(-kt * r.tangential_displacement));
-      c.flags[k] = k_touching | (r.sliding ? k_sliding : 0);
-      c.normal_force[k] = r.normal_force;
+void restore_contacts(System& system, const std::vector<ContactRecord>& records) {
+  const std::size_t index = contact::find_model(system.law.model);
+  const Particles& p = system.particles;
+  std::unordered_map<std::int64_t, std::int32_t> row;
+  for (std::size_t b = 0; b < p.size(); ++b) row[p.id[b]] = static_cast<std::int32_t>(b);
+  ContactStore c;
+  c.set_history_layout(contact::k_models[index].history);
+  const std::size_t width = c.history_width();
+  c.resize(records.size());
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const ContactRecord& r = records[k];
+    const auto fi = row.find(r.first_id);
+    const auto fj = row.find(r.second_id);
+    if (fi == row.end() || fj == row.end()) {
+      throw bad_input("contact history: contact (" + std::to_string(r.first_id) + ", " + std::to_string(r.second_id) +
+                      ") names a particle id that is not in the system");
     }
-    std::vector<std::int32_t> order(c.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
-      const auto ua = static_cast<std::size_t>(a);
-      const auto ub = static_cast<std::size_t>(b);
-      return c.first[ua] != c.first[ub] ? c.first[ua] < c.first[ub] : c.second[ua] < c.second[ub];
-    });
-    ContactStore sorted;
-    sorted.resize(c.size());
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      const auto o = static_cast<std::size_t>(order[k]);
-      sorted.first[k] = c.first[o];
-      sorted.second[k] = c.second[o];
-      sorted.history[k] = c.history[o];
-      sorted.flags[k] = c.flags[o];
-      sorted.normal_force[k] = c.normal_force[o];
+    if (r.history.size() != width) {
+      throw bad_input("contact history: contact (" + std::to_string(r.first_id) + ", " + std::to_string(r.second_id) +
+                      ") holds " + std::to_string(r.history.size()) + " history values, model '" + system.law.model +
+                      "' needs " + std::to_string(width));
     }
-    c = std::move(sorted);
+    std::int32_t i = fi->second;
+    std::int32_t j = fj->second;
+    c.first[k] = i;
+    c.second[k] = j;
+    c.normal[k] = r.normal;
+    c.overlap[k] = r.overlap;
+    std::copy(r.history.begin(), r.history.end(), c.history_of(k));
+    c.force[k] = r.force;
+    c.flags[k] = k_touching | (r.sliding ? k_sliding : 0);
+    c.normal_force[k] = r.normal_force;
+    c.image[k] = image_index(r.image[0], r.image[1], r.image[2]);
+    if (i > j) {
+      std::swap(c.first[k], c.second[k]);
+      c.reverse(k);
+    }
+  }
+  std::vector<std::int32_t> order(c.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+    const auto ua = static_cast<std::size_t>(a);
+    const auto ub = static_cast<std::size_t>(b);
+    return c.first[ua] != c.first[ub] ? c.first[ua] < c.first[ub] : c.second[ua] < c.second[ub];
   });
+  ContactStore sorted;
+  sorted.set_history_layout(c.history_fields());
+  sorted.resize(c.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const auto o = static_cast<std::size_t>(order[k]);
+    sorted.first[k] = c.first[o];
+    sorted.second[k] = c.second[o];
+    sorted.image[k] = c.image[o];
+    sorted.copy_state(c, o, k);
+  }
+  system.contacts = std::move(sorted);
 }
 
 }  // namespace graintrace::dem

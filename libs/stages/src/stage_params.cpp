@@ -3,18 +3,26 @@
 #include <graintrace/contact/registry.hpp>
 #include <graintrace/core/error.hpp>
 
+#include <map>
+
 namespace graintrace::stages {
 
-void declare_engine_params(ParamTable& table, double friction_default) {
-  table.string("model", "hertz_mindlin", "contact model: " + contact::model_names())
-      .real("shear_modulus", 29.0e9, "Pa", "grain shear modulus G (paper: 29 GPa)")
-      .real("poisson_ratio", 0.15, "1", "grain Poisson ratio (paper: 0.15)")
-      .real("friction", friction_default, "1", "inter-particle friction coefficient mu (paper: 0.6)")
-      .real("normal_damping_ratio", 0.0, "1", "viscous normal damping, fraction of critical (0: off)")
-      .real("tangential_damping_ratio", 0.0, "1", "viscous tangential damping, fraction of critical (0: off)")
+void declare_engine_params(ParamTable& table) {
+  table.string("model", "hertz_mindlin", "contact model: " + contact::model_names()).inherited();
+  for (const contact::LawParam& p : contact::law_parameters()) {
+    const std::string name(p.name);
+    const std::string unit = p.unit == "1" ? "1" : std::string(p.unit);
+    switch (p.kind) {
+      case contact::LawParamKind::real: table.real(name, p.default_value, unit, std::string(p.description)); break;
+      case contact::LawParamKind::integer:
+        table.integer(name, static_cast<std::int64_t>(p.default_value), unit, std::string(p.description));
+        break;
+      case contact::LawParamKind::boolean: table.boolean(name, p.default_value != 0.0, std::string(p.description)); break;
+    }
+    table.inherited();
+  }
+  table.boolean("contact_override", false, "accept a contact law that differs from the input's")
       .real("local_damping", 0.0, "1", "Cundall local damping coefficient (0: off)")
-      .real("linear_normal_stiffness", 1.0e5, "N m-1", "k_n of the linear model")
-      .real("linear_tangential_stiffness", 8.0e4, "N m-1", "k_t of the linear model")
       .real("time_step", 0.0, "s", "time step (0: safety_factor x the critical step)")
       .real("safety_factor", 0.3, "1", "time step / critical step when time_step is 0")
       .boolean("force_time_step", false, "accept a time_step above the stable limit")
@@ -25,29 +33,38 @@ void declare_engine_params(ParamTable& table, double friction_default) {
       .real("checkpoint_minutes", 10.0, "min", "wall time between checkpoints (OUTPUT.checkpoint; 0: none)");
 }
 
-void apply_contact_params(const Params& params, dem::System& system, const std::string& friction_key) {
-  system.model = params.string("model");
-  (void)contact::find_model(system.model);  // bad_input naming the known models
-  auto positive = [&](const char* key) {
-    const double v = params.real(key);
-    if (!(v > 0)) throw bad_input(std::string("key '") + key + "': must be positive, found " + format_real(v));
-    return v;
-  };
-  auto non_negative = [&](const std::string& key) {
-    const double v = params.real(key);
-    if (!(v >= 0)) throw bad_input("key '" + key + "': must not be negative, found " + format_real(v));
-    return v;
-  };
-  contact::ContactParams& c = system.contact_params;
-  c.material.shear_modulus = positive("shear_modulus");
-  c.material.poisson_ratio = params.real("poisson_ratio");
-  if (!(c.material.poisson_ratio > -1 && c.material.poisson_ratio < 0.5))
-    throw bad_input("key 'poisson_ratio': must lie in (-1, 0.5), found " + format_real(c.material.poisson_ratio));
-  c.friction = non_negative(friction_key);
-  c.normal_damping_ratio = non_negative("normal_damping_ratio");
-  c.tangential_damping_ratio = non_negative("tangential_damping_ratio");
-  c.linear_normal_stiffness = positive("linear_normal_stiffness");
-  c.linear_tangential_stiffness = positive("linear_tangential_stiffness");
+void apply_contact_law(const Params& params, const std::optional<contact::ContactLaw>& input_law,
+                       const std::string& input, dem::System& system) {
+  const bool override_law = params.boolean("contact_override");
+  const std::string model = params.has("model") ? params.string("model") : input_law ? input_law->model : "hertz_mindlin";
+  (void)contact::find_model(model);  // bad_input naming the known models
+  if (input_law && model != input_law->model && !override_law) {
+    throw bad_input("key 'model': '" + model + "' differs from the contact model '" + input_law->model + "' of " +
+                    input + " (set contact_override: true to change it)");
+  }
+  // The given values, then the input's for the rest of the model's parameters.
+  std::map<std::string, double, std::less<>> values;
+  for (const contact::LawParam& p : contact::law_parameters()) {
+    const std::string name(p.name);
+    if (!params.has(name)) continue;
+    double value = 0.0;
+    switch (p.kind) {
+      case contact::LawParamKind::real: value = params.real(name); break;
+      case contact::LawParamKind::integer: value = static_cast<double>(params.integer(name)); break;
+      case contact::LawParamKind::boolean: value = params.boolean(name) ? 1.0 : 0.0; break;
+    }
+    if (input_law && input_law->has(name) && input_law->value(name) != value && !override_law) {
+      throw bad_input("key '" + name + "': " + format_real(value) + " differs from " + format_real(input_law->value(name)) +
+                      " in the contact law of " + input + " (set contact_override: true to change it)");
+    }
+    values[name] = value;
+  }
+  if (input_law) {
+    for (const contact::LawParam& p : contact::model_law_parameters(contact::find_model(model))) {
+      if (values.count(p.name) == 0 && input_law->has(p.name)) values[std::string(p.name)] = input_law->value(p.name);
+    }
+  }
+  system.set_law(contact::make_law(model, values, params.source()));
 }
 
 dem::SimulationOptions simulation_options(const Params& params, int threads) {

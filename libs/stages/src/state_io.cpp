@@ -1,5 +1,6 @@
 #include "graintrace/stages/state_io.hpp"
 
+#include <graintrace/contact/registry.hpp>
 #include <graintrace/core/error.hpp>
 #include <graintrace/io/particles.hpp>
 #include <graintrace/io/schema.hpp>
@@ -59,7 +60,7 @@ Scene read_scene(const std::string& path) {
   scene.kind = io::read_stamp(file).name;
   dem::System& system = scene.system;
   system.shapes = shape_table(data.shapes, path);
-  system.contact_params.material.density = data.density;
+  system.density = data.density;
   const geom::Mat3 lattice = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data.cell.data());
   if (!(lattice.determinant() > 0)) throw bad_input(path + ": dataset /particles/all/box/edges: cell has no positive volume");
   system.cell = geom::PeriodicCell(lattice);
@@ -88,7 +89,25 @@ Scene read_scene(const std::string& path) {
   const io::Group simulation = root.open_group("simulation");
   system.step = simulation.integer_attribute("step");
   system.time = simulation.real_attribute("time");
-  system.model = simulation.string_attribute("contact_model");
+  // The contact law and the model's history layout as the file declares them.
+  const io::Group law_group = root.open_group("contact_law");
+  contact::ContactLaw law;
+  law.model = law_group.string_attribute("model");
+  const std::size_t model_index = contact::find_model(law.model);
+  const auto names = root.read_strings("contact_law/parameter");
+  const auto values = root.read<double>("contact_law/value");
+  if (names.size() != values.size())
+    throw bad_input(path + ": datasets /contact_law/parameter and /contact_law/value differ in length");
+  std::map<std::string, double, std::less<>> given;
+  for (std::size_t k = 0; k < names.size(); ++k) given[names[k]] = values[k];
+  scene.law = contact::make_law(law.model, given, path + ": /contact_law");
+  const contact::ModelInfo& model = contact::k_models[model_index];
+  const auto fields = root.read_strings("contact_law/history_field");
+  bool same_layout = fields.size() == model.history.size();
+  for (std::size_t f = 0; same_layout && f < fields.size(); ++f) same_layout = fields[f] == model.history[f].name;
+  if (!same_layout)
+    throw bad_input(path + ": dataset /contact_law/history_field does not list the history fields of model '" +
+                    law.model + "' as this program defines them");
   const auto ids = root.read<std::int64_t>("contacts/particle_id");
   const auto images = root.read<std::int32_t>("contacts/image");
   const auto normal = root.read<double>("contacts/normal");
@@ -96,6 +115,12 @@ Scene read_scene(const std::string& path) {
   const auto normal_force = root.read<double>("contacts/normal_force");
   const auto tangential = root.read<double>("contacts/tangential_force");
   const auto sliding = root.read<std::uint8_t>("contacts/sliding");
+  io::Shape history_shape;
+  const auto history = root.read<double>("contacts/history", &history_shape);
+  const std::size_t width = model.history_width;
+  if (history_shape.size() != 2 || history_shape[0] != sliding.size() || history_shape[1] != width)
+    throw bad_input(path + ": dataset /contacts/history: expected shape [" + std::to_string(sliding.size()) + ", " +
+                    std::to_string(width) + "] for model '" + law.model + "'");
   for (std::size_t c = 0; c < sliding.size(); ++c) {
     dem::ContactRecord record{};
     record.branch = record.force = record.tangential_displacement = geom::Vec3::Zero();
@@ -107,9 +132,36 @@ Scene read_scene(const std::string& path) {
     record.normal_force = normal_force[c];
     record.tangential_force = geom::Vec3(tangential[3 * c], tangential[3 * c + 1], tangential[3 * c + 2]);
     record.sliding = sliding[c] != 0;
-    scene.contacts.push_back(record);
+    record.history.assign(history.begin() + static_cast<std::ptrdiff_t>(c * width),
+                          history.begin() + static_cast<std::ptrdiff_t>((c + 1) * width));
+    scene.contacts.push_back(std::move(record));
   }
   return scene;
+}
+
+void write_contact_law(const io::Group& root, const dem::System& system) {
+  const io::Group law = root.create_group("contact_law");
+  law.set_attribute("model", system.law.model);
+  std::vector<std::string> names;
+  std::vector<double> values;
+  for (const auto& [name, value] : system.law.values) {
+    names.push_back(name);
+    values.push_back(value);
+  }
+  law.write_strings("parameter", names, "");
+  law.write("value", values, {values.size()}, "");
+  std::vector<std::string> fields, units;
+  std::vector<std::int32_t> widths, odd;
+  for (const contact::HistoryField& f : system.contacts.history_fields()) {
+    fields.emplace_back(f.name);
+    units.emplace_back(f.unit);
+    widths.push_back(f.width);
+    odd.push_back(f.odd ? 1 : 0);
+  }
+  law.write_strings("history_field", fields, "");
+  law.write_strings("history_unit", units, "");
+  law.write("history_width", widths, {widths.size()}, "");
+  law.write("history_odd", odd, {odd.size()}, "");
 }
 
 FileView file_view(const dem::System& system) {
@@ -154,7 +206,7 @@ FileView file_view(const dem::System& system) {
     }
   }
   data.shapes.sphere_offset.push_back(static_cast<std::int64_t>(data.shapes.sphere_radius.size()));
-  data.density = system.contact_params.material.density;
+  data.density = system.density;
   view.contacts = dem::contact_records(system);
   for (auto& r : view.contacts) {
     // l = x_b + H m - x_a with x = wrapped + H n  =>  m' = m + n_b - n_a between wrapped positions.
@@ -174,9 +226,10 @@ void write_state(const io::Group& root, const dem::System& system, const geom::M
   const hsize_t c = records.size();
   std::vector<std::int64_t> ids;
   std::vector<std::int32_t> sub(2 * c, 0), images;
-  std::vector<double> normal, overlap, normal_force, tangential;
+  std::vector<double> normal, overlap, normal_force, tangential, history;
   std::vector<std::uint8_t> sliding;
   for (const auto& r : records) {
+    history.insert(history.end(), r.history.begin(), r.history.end());
     ids.insert(ids.end(), {r.first_id, r.second_id});
     images.insert(images.end(), {r.image[0], r.image[1], r.image[2]});
     normal.insert(normal.end(), {r.normal[0], r.normal[1], r.normal[2]});
@@ -194,11 +247,13 @@ void write_state(const io::Group& root, const dem::System& system, const geom::M
   contacts.write("normal_force", normal_force, {c}, "N");
   contacts.write("tangential_force", tangential, {c, 3}, "N");
   contacts.write("sliding", sliding, {c}, "");
+  contacts.write("history", history, {c, static_cast<hsize_t>(system.contacts.history_width())}, "");
+  write_contact_law(root, system);
   const io::Group simulation = root.create_group("simulation");
   simulation.set_attribute("step", system.step);
   simulation.set_attribute("time", system.time);
   simulation.set_attribute("stage", stage);
-  simulation.set_attribute("contact_model", system.model);
+  simulation.set_attribute("contact_model", system.law.model);
 }
 
 }  // namespace graintrace::stages

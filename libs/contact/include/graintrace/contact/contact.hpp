@@ -1,5 +1,5 @@
-// Convenience header for graintrace::contact: materials, kinematics, the models and their registry.
+// Convenience header for graintrace::contact: kinematics, laws, the models and their registry.
 #pragma once
 #include <graintrace/contact/kinematics.hpp>
-#include <graintrace/contact/material.hpp>
+#include <graintrace/contact/law.hpp>
 #include <graintrace/contact/registry.hpp>

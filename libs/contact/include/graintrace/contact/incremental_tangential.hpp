@@ -1,71 +1,51 @@
-// The tangential law shared by the incremental models (linear and Hertz-Mindlin): carry the
-// stored force with the contact plane, add k_t times the tangential displacement increment,
-// cap at mu f_n (Coulomb) and book the work dissipated by sliding; optional viscous damping.
+// The tangential law shared by the incremental models (linear and Hertz-Mindlin), over a number
+// type: carry the stored force with the contact plane (zero on first touch), add -k_t times
+// the tangential displacement increment, cap at mu f_n (Coulomb) and book what the cap removes
+// from the spring. The spring stores |f_t|^2 / (2 k_t); a return to the cap from the trial
+// force f* removes (|f*|^2 - (mu f_n)^2) / (2 k_t), which is the work the ledger books as
+// friction (so the elastic energy, the work of the contact force and the friction close).
 #pragma once
 #include <graintrace/contact/kinematics.hpp>
 
-#include <algorithm>
-#include <cmath>
-
 namespace graintrace::contact::detail {
 
-/// Damping coefficient 2 beta sqrt(m* k), N s/m.
-[[nodiscard]] inline double viscous_coefficient(double ratio, double effective_mass, double stiffness) {
-  return ratio > 0.0 ? 2.0 * ratio * std::sqrt(effective_mass * stiffness) : 0.0;
+/// The stored tangential force carried into the current contact plane; zero on first touch.
+template <class T>
+[[nodiscard]] inline V3<T> carry_stored_force(const PairKinematics<T>& k, const V3<T>& stored) {
+  using namespace simd;
+  const V3<T> t = carry_with_contact_plane(stored, k.previous_normal, k.normal, k.twirl_angle);
+  return select<T>(k.previous_overlap <= 0.0, zero3<T>(), t);
 }
 
-/// One step of an incremental tangential spring with Coulomb slip and viscous damping.
-/// `history.tangential_force` must already be carried into the current plane. Fills
-/// out.force (normal and tangential), out.sliding and the dissipated work.
-inline void tangential_step(const ContactKinematics& k, ContactHistory& history, double normal_force,
-                            double normal_stiffness, double tangential_stiffness, double friction,
-                            double normal_damping_ratio, double tangential_damping_ratio, ContactOutput& out) {
-  using namespace geom;
-  const Vec3& n = k.normal;
-  const double vn = dot3(k.relative_velocity, n);
-  const Vec3 vt = axpy3(k.relative_velocity, -vn, n);
-
-  // Elastic tangential trial force: the force on second opposes second's slip relative to first.
-  Vec3 ft = axpy3(history.tangential_force, -(tangential_stiffness * k.time_step), vt);
-  const double cap = friction * normal_force;
-  const double ft2 = norm2(ft);
-  out.sliding = false;
-  out.friction_work = 0.0;
-  if (ft2 > cap * cap) {
-    const double ft_norm = std::sqrt(ft2);
-    const double scale = cap / ft_norm;
-    out.friction_work = cap * (ft_norm - cap) / tangential_stiffness;  // mu f_n times the slip distance
-    ft = scale3(scale, ft);
-    out.sliding = true;
+/// One Coulomb step of an incremental tangential spring from the carried force `carried`;
+/// fills out (force, tangential force, stiffnesses, friction work, sliding) and the new
+/// stored force. `inverse_kt` is 1 / k_t.
+template <class T>
+inline void coulomb_step(const PairKinematics<T>& k, const V3<T>& carried, T fn, T kn, T kt, T inverse_kt,
+                         double friction, V3<T>& stored, ModelOutput<T>& out) {
+  using namespace simd;
+  const V3<T>& n = k.normal;
+  const T vn = dot(k.relative_velocity, n);
+  const V3<T> vt = axpy(k.relative_velocity, -vn, n);
+  // Elastic trial force: the force on second opposes second's slip relative to first.
+  V3<T> ft = axpy(carried, -(kt * k.time_step), vt);
+  const T cap = friction * fn;
+  const T ft2 = norm2(ft);
+  out.sliding = ft2 > cap * cap;
+  out.friction_work = splat<T>(0.0);
+  if (any(out.sliding)) {  // rare in a quasi-static run: the square root only then
+    const T ft_norm = sqrt(ft2);
+    ft = scale(select(out.sliding, cap / ft_norm, splat<T>(1.0)), ft);
+    const T work_in = -0.5 * dot(add(carried, ft), vt) * k.time_step;
+    const T stored_change = 0.5 * (norm2(ft) - norm2(carried)) * inverse_kt;
+    out.friction_work = select(out.sliding, work_in - stored_change, splat<T>(0.0));
   }
-  history.tangential_force = ft;
-
-  // Viscous damping (off by default); the total normal force is never tensile.
-  double fn_total = normal_force;
-  Vec3 ft_total = ft;
-  out.damping_work = 0.0;
-  if (normal_damping_ratio > 0.0) {
-    const double cn = viscous_coefficient(normal_damping_ratio, k.effective_mass, normal_stiffness);
-    fn_total = std::max(0.0, normal_force - cn * vn);
-    out.damping_work -= (fn_total - normal_force) * vn * k.time_step;
-  }
-  if (tangential_damping_ratio > 0.0 && !out.sliding) {
-    const double ct = viscous_coefficient(tangential_damping_ratio, k.effective_mass, tangential_stiffness);
-    ft_total = axpy3(ft_total, -ct, vt);
-    out.damping_work += ct * norm2(vt) * k.time_step;
-  }
-  out.normal_force = normal_force;
-  out.normal_stiffness = normal_stiffness;
-  out.force = axpy3(ft_total, fn_total, n);
-}
-
-/// Start or continue a contact: zero state on first touch, else carry it with the plane.
-inline void carry_history(const ContactKinematics& k, ContactHistory& history) {
-  if (history.overlap <= 0.0) {
-    history.tangential_force.setZero();
-  } else {
-    carry_with_contact_plane(history.tangential_force, history.normal, k.normal, k.twirl_angle);
-  }
+  stored = ft;
+  out.tangential_force = ft;
+  out.force = axpy(ft, fn, n);
+  out.normal_force = fn;
+  out.normal_stiffness = kn;
+  out.tangential_stiffness = kt;
 }
 
 }  // namespace graintrace::contact::detail

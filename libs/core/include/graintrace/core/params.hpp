@@ -31,6 +31,8 @@ struct ParamSpec {
   ParamValue default_value; ///< value when not given
   std::string unit;         ///< SI unit, "" when dimensionless
   std::string description;  ///< one line: what it means
+  bool inherited = false;   ///< no default of its own: taken from the program's input when not given
+                            ///< (default_value is the fallback for inputs that carry none)
 };
 
 /// The parameters a program accepts.
@@ -42,6 +44,8 @@ class ParamTable {
   ParamTable& string(std::string name, std::string value, std::string description);
   ParamTable& real_list(std::string name, std::vector<double> value, std::string unit, std::string description);
   ParamTable& string_list(std::string name, std::vector<std::string> value, std::string description);
+  /// Mark the parameter declared last as inherited (ParamSpec::inherited).
+  ParamTable& inherited();
 
   [[nodiscard]] const std::vector<ParamSpec>& specs() const { return specs_; }
   [[nodiscard]] const ParamSpec* find(std::string_view name) const;
@@ -58,7 +62,8 @@ class ParamTable {
 /// Converts one YAML value to the declared type; throws bad_input naming `where` and the key.
 [[nodiscard]] ParamValue convert_param(const ParamSpec& spec, const YAML::Node& node, const std::string& where);
 
-/// Resolved parameter values: every declared key present, defaults filled in.
+/// Resolved parameter values: every declared key present, defaults filled in (but for
+/// inherited parameters that were not given).
 class Params {
  public:
   Params() = default;
@@ -78,6 +83,8 @@ class Params {
   [[nodiscard]] const std::vector<double>& real_list(const std::string& name) const;
   [[nodiscard]] const std::vector<std::string>& string_list(const std::string& name) const;
   [[nodiscard]] const std::map<std::string, ParamValue>& values() const { return values_; }
+  /// False for an inherited parameter that was not given (its value comes from the input).
+  [[nodiscard]] bool has(const std::string& name) const { return values_.count(name) != 0; }
 
   /// Canonical YAML: keys sorted, reals in shortest round-trip form, one key per line.
   [[nodiscard]] std::string canonical_yaml() const;

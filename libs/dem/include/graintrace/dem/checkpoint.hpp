@@ -34,7 +34,7 @@ struct KernelImage {
 };
 
 /// Version of the image layout, stored as integers["checkpoint/version"].
-inline constexpr std::int64_t k_kernel_image_version = 1;
+inline constexpr std::int64_t k_kernel_image_version = 2;  // 2: per-model history records, contact law by name, body damping
 
 /// The state of `simulation` and its System, exactly.
 [[nodiscard]] KernelImage capture(const Simulation& simulation);

@@ -1,13 +1,16 @@
 // The contact store: the Verlet neighbour list of candidate pairs (within the sum of radii
-// plus the skin), each with its persistent per-contact history and its latest force, plus the
-// per-body index used for the deterministic gather. Pairs are sorted by (first, second) with
-// first < second (rows); a pair's history survives neighbour rebuilds and spatial reordering.
+// plus the skin), each with the geometry of its last evaluation, the model's per-contact
+// history (a record of history_width doubles laid out by the model's HistoryField list,
+// contiguous for all pairs) and its latest force, plus the per-body index used for the
+// deterministic gather. Pairs are sorted by (first, second) with first < second (rows); a
+// pair's state survives neighbour rebuilds and spatial reordering.
 #pragma once
-#include <graintrace/contact/kinematics.hpp>
+#include <graintrace/contact/law.hpp>
 #include <graintrace/geom/vector.hpp>
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace graintrace::dem {
@@ -32,11 +35,14 @@ struct ContactStore {
   std::vector<std::int32_t> first;                 ///< row of the first body (first < second)
   std::vector<std::int32_t> second;                ///< row of the second body
   std::vector<std::uint8_t> image;                 ///< image index of n: l = x_second + H n - x_first
-  std::vector<contact::ContactHistory> history;    ///< the model's per-contact state
+  std::vector<geom::Vec3> normal;                  ///< unit normal at the last touching evaluation, first to second
+  std::vector<double> overlap;                     ///< overlap at the last evaluation, m (0: not touching)
+  std::vector<double> history;                     ///< the model's records, history_width doubles per pair
   std::vector<geom::Vec3> force;                   ///< force of first on second at the last evaluation, N
   std::vector<geom::Vec3> torque_first;            ///< torque on first about its centre, N m
   std::vector<geom::Vec3> torque_second;           ///< torque on second about its centre, N m
   std::vector<double> normal_force;                ///< elastic normal force (last touching value), N
+  std::vector<double> normal_stiffness;            ///< tangent normal stiffness at the last evaluation, N/m (0: apart)
   std::vector<std::uint8_t> flags;                 ///< ContactFlag bits
 
   std::vector<std::int32_t> first_begin;   ///< pairs with body b first: [first_begin[b], first_begin[b+1])
@@ -45,10 +51,27 @@ struct ContactStore {
 
   [[nodiscard]] std::size_t size() const { return first.size(); }
   [[nodiscard]] bool touching(std::size_t pair) const { return (flags[pair] & k_touching) != 0; }
+  /// Doubles in one pair's history record.
+  [[nodiscard]] std::size_t history_width() const { return history_fields_width_; }
+  [[nodiscard]] std::span<const contact::HistoryField> history_fields() const { return history_fields_; }
+  /// Set the model's history layout; removes all pairs.
+  void set_history_layout(std::span<const contact::HistoryField> fields);
+  [[nodiscard]] double* history_of(std::size_t pair) { return history.data() + pair * history_fields_width_; }
+  [[nodiscard]] const double* history_of(std::size_t pair) const { return history.data() + pair * history_fields_width_; }
+
   /// Remove all pairs (history included).
   void clear();
   /// Resize the per-pair arrays to n pairs (new pairs zeroed).
   void resize(std::size_t n);
+  /// Copy pair `from_pair` of `from` (same layout) into pair `to_pair`: everything but the pair's identity.
+  void copy_state(const ContactStore& from, std::size_t from_pair, std::size_t to_pair);
+  /// Exchange the roles of first and second of a pair (after reordering): every vector
+  /// defined "first to second" or "first on second" and every odd history field changes sign.
+  void reverse(std::size_t pair);
+
+ private:
+  std::span<const contact::HistoryField> history_fields_;
+  std::size_t history_fields_width_ = 0;
 };
 
 }  // namespace graintrace::dem

@@ -41,8 +41,9 @@ struct Diagnostics {
   double tangential_elastic_energy = 0.0;   ///< J
   double boundary_work = 0.0;               ///< cumulative, J
   double friction_work = 0.0;               ///< cumulative, J
-  double damping_work = 0.0;                ///< cumulative viscous + local damping, J
-  double energy_balance_error = 0.0;        ///< E0 + W_boundary - (kinetic + elastic + friction + damping), J
+  double damping_work = 0.0;                ///< cumulative viscous + local + body damping, J
+  double rescale_work = 0.0;                ///< cumulative energy the model's history update removed (hertz_mindlin), J
+  double energy_balance_error = 0.0;        ///< E0 + W_boundary - (kinetic + elastic + friction + damping + rescale), J
   double relative_energy_error = 0.0;       ///< energy_balance_error / max(E0 + |W_boundary|, elastic), 1
   double mean_unbalanced_force = 0.0;       ///< mean |net force| over non-rattlers, N
   double mean_contact_force = 0.0;          ///< mean |f| over touching contacts, N

@@ -34,7 +34,7 @@ struct SimulationOptions {
   double runaway_energy_factor = 10.0;///< blow-up: kinetic energy above this x (initial energy + boundary work), 1
   int check_interval = 100;           ///< steps between NaN / runaway scans
   double strong_force_ratio = 1.0;    ///< events: strong when f_n > ratio x the mean normal force, 1
-  bool vector_kernel = true;          ///< two contacts per SIMD step where the model has that form (same bits)
+  bool vector_kernel = true;          ///< several contacts per SIMD step where the model allows it (same bits)
 };
 
 /// Wall-clock split of the kernel's work, s (printed at the end of long stages).
@@ -96,6 +96,8 @@ class Simulation {
   [[nodiscard]] std::size_t model_index() const { return model_index_; }
   /// Threads used.
   [[nodiscard]] int threads() const { return threads_; }
+  /// Contacts per force-loop step (1: scalar; 2: SSE2 pairs). Results do not depend on it.
+  [[nodiscard]] int vector_width() const { return width_; }
 
  private:
   friend struct detail::CheckpointAccess;
@@ -104,6 +106,8 @@ class Simulation {
   void run(std::int64_t count);
   template <class Model, bool Events>
   void compute_forces(double increment_dt);
+  template <class Model, bool Events, int W>
+  void force_loop(double increment_dt);
   void ensure_started();
   void build_neighbours();
   void kick_drift(double dt);
@@ -122,6 +126,8 @@ class Simulation {
   double dt_ = 0.0;
   double skin_ = 0.0;
   int threads_ = 1;
+  int width_ = 1;                     ///< contacts per force-loop step (number pack width)
+  double body_damping_ratio_ = 0.0;   ///< beta_b of the contact law
   bool started_ = false;
   CellController* controller_ = nullptr;
   ContactObserver* observer_ = nullptr;
@@ -151,7 +157,10 @@ class Simulation {
   double mean_normal_force_ = 0.0;    ///< over touching contacts at the last evaluation, N
   double step_friction_work_ = 0.0;
   double step_damping_work_ = 0.0;
+  double step_rescale_work_ = 0.0;
   double step_local_damping_work_ = 0.0;
+  double step_body_damping_work_ = 0.0;
+  std::vector<double> body_damping_rate_;  ///< c_b / m_b per row from the last gather, 1/s
 
   std::vector<detail::PairConstants> pair_constants_;  ///< per listed pair, refreshed at each build
   std::vector<detail::PairChunk> pair_chunks_;  ///< per-chunk partial sums of the force loop

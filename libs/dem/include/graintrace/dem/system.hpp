@@ -3,7 +3,7 @@
 // plain aggregate so that the I/O layer can fill it from a file and write it back; the
 // Simulation advances it.
 #pragma once
-#include <graintrace/contact/material.hpp>
+#include <graintrace/contact/registry.hpp>
 #include <graintrace/dem/contact_store.hpp>
 #include <graintrace/dem/particles.hpp>
 #include <graintrace/geom/periodic_cell.hpp>
@@ -23,6 +23,8 @@ struct EnergyLedger {
   double friction_work = 0.0;      ///< dissipated by Coulomb sliding, J
   double damping_work = 0.0;       ///< dissipated by viscous contact damping, J
   double local_damping_work = 0.0; ///< dissipated by Cundall local (non-viscous) damping, J
+  double body_damping_work = 0.0;  ///< dissipated by body damping of the velocity fluctuations, J
+  double rescale_work = 0.0;       ///< removed from tangential springs by the model's own history update, J
 };
 
 struct System {
@@ -30,14 +32,17 @@ struct System {
   geom::PeriodicCell cell;               ///< H and L
   geom::ShapeTable shapes;               ///< shapes the particles' species refer to
   ContactStore contacts;                 ///< neighbour pairs with their history
-  std::string model = "hertz_mindlin";   ///< contact model, a registry name
-  contact::ContactParams contact_params; ///< material, friction, damping, linear stiffnesses
+  contact::ContactLaw law = contact::make_law("hertz_mindlin", {}, "");  ///< contact model and parameters (set_law)
+  double density = geom::k_quartz_density; ///< grain density, kg/m^3
   std::int64_t step = 0;                 ///< steps taken
   double time = 0.0;                     ///< simulated time, s
   EnergyLedger energy;                   ///< cumulative work and dissipation
 
-  /// Append a sphere of radius r (m) at x with mass and inertia from the material density;
-  /// returns its row.
+  /// Set the contact law (a complete one: contact::make_law) and the contact store's history
+  /// layout for its model; removes all contacts.
+  void set_law(contact::ContactLaw new_law);
+
+  /// Append a sphere of radius r (m) at x with mass and inertia from the density; returns its row.
   std::size_t add_sphere(std::int64_t id, double radius, const Vec3& position);
 };
 
@@ -53,16 +58,17 @@ struct ContactRecord {
   double normal_force;             ///< elastic normal force, N
   Vec3 force;                      ///< total force of first on second, N
   Vec3 tangential_force;           ///< stored elastic tangential force on second, N
-  Vec3 tangential_displacement;    ///< elastic tangential displacement -f_t / k_t (model history), m
+  Vec3 tangential_displacement;    ///< equivalent elastic tangential displacement -f_t / k_t (no-slip k_t), m
   bool sliding;                    ///< at the Coulomb limit
+  std::vector<double> history;     ///< the model's history record, odd fields signed for first_id < second_id
 };
 
 /// The touching contacts, ordered by (first_id, second_id).
 [[nodiscard]] std::vector<ContactRecord> contact_records(const System& system);
 
-/// Seed contact history (e.g. from a state file) before the first step: each record's pair
-/// gets its tangential state from `tangential_displacement` (f_t = -k_t u at the record's
-/// overlap), or from `tangential_force` when `use_force` is true. Unknown ids throw bad_input.
-void restore_contacts(System& system, const std::vector<ContactRecord>& records, bool use_force = false);
+/// Seed the contacts (e.g. from a state file) before the first step: each record's pair gets
+/// its normal, overlap, normal force, sliding flag and the model's history record. Unknown ids
+/// or a record of the wrong width throw bad_input.
+void restore_contacts(System& system, const std::vector<ContactRecord>& records);
 
 }  // namespace graintrace::dem

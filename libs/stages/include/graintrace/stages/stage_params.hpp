@@ -1,19 +1,28 @@
-// Parameters the simulation programs share (contact model and material, integrator, blow-up
-// guards), declared once so gt-compact and gt-triax spell, default and document them alike.
+// Parameters the simulation programs share (the contact law, integrator, blow-up guards),
+// declared once so gt-compact and gt-triax spell, default and document them alike. The
+// contact-law parameters come from the registry rows (contact::law_parameters) and are
+// inherited: not given, they take the value of the input's contact law (a state file records
+// it), else the row's default; given and different from the input's, the stage refuses unless
+// contact_override is true.
 #pragma once
 #include <graintrace/core/params.hpp>
 #include <graintrace/dem/simulation.hpp>
 #include <graintrace/dem/system.hpp>
 
+#include <optional>
+#include <string>
+
 namespace graintrace::stages {
 
-/// Declares model, shear_modulus, poisson_ratio, friction (with `friction_default`),
-/// damping and integrator parameters, and the fixed-mode `steps` and `checkpoint_minutes`
-/// that both simulation stages take.
-void declare_engine_params(ParamTable& table, double friction_default);
-/// Applies the model and material parameters to a System; throws bad_input ("key '...'") for
-/// impossible values.
-void apply_contact_params(const Params& params, dem::System& system, const std::string& friction_key = "friction");
+/// Declares model and every contact-law parameter (inherited), contact_override, the
+/// integrator parameters, and the fixed-mode `steps` and `checkpoint_minutes` that both
+/// simulation stages take.
+void declare_engine_params(ParamTable& table);
+/// The contact law from the parameters and the input's law (`input_law`, from the file named
+/// `input`), set on `system` (System::set_law). Throws bad_input ("key '...'") for an
+/// impossible value or a change of the input's law without contact_override.
+void apply_contact_law(const Params& params, const std::optional<contact::ContactLaw>& input_law,
+                       const std::string& input, dem::System& system);
 /// Kernel options from the parameters; `threads` from the command line.
 [[nodiscard]] dem::SimulationOptions simulation_options(const Params& params, int threads);
 

@@ -1,0 +1,445 @@
+// The `jager` contact model: Hertz normal force and the full Cattaneo-Mindlin tangential
+// response under arbitrary sequences of normal and tangential motion (Jäger 1999, Arch. Appl.
+// Mech. 69:181-203; Jäger 2005 ch. 4 and 7; Kuhn 2011, IJNME 88:66-82), for like grains (no
+// normal-tangential coupling) and without twisting or rolling tractions, as the paper ran it.
+//
+// Jäger's superposition of Cattaneo-Mindlin solutions is written here in the equivalent form
+// of the method of dimensionality reduction (Popov & Heß 2015, "Method of Dimensionality
+// Reduction in Contact Mechanics and Friction", ch. 4-5, which shows it exact for these
+// histories): the contact is a row of independent springs at depths zeta = x^2 / R* in
+// [0, delta]; the spring at depth zeta came into contact when the overlap passed zeta, stores
+// the tangential displacement w(zeta) = S - Phi(zeta) (S: the tangential displacement of second
+// relative to first since the first touch, Phi: where that spring would be unstressed) and may
+// not exceed the Coulomb limit |w| <= mu kappa (delta - zeta), kappa = (2 - nu) / (2 (1 - nu)).
+// Then T = -4 G* sqrt(R*) [2 sqrt(delta) S - I1], E_t = 2 G* sqrt(R*) [2 sqrt(delta) |S|^2
+// - 2 S . I1 + I2], with I1 = int Phi zeta^-1/2, I2 = int |Phi|^2 zeta^-1/2 over [0, delta].
+//
+// Phi is piecewise linear: a stack of "legs" (breakpoints zeta_k, Phi_k, bottom at zeta = 0)
+// ending at the apex (delta, S). Each breakpoint keeps the integrals from 0 to itself, so force
+// and energy cost O(1). A step follows the straight path from (delta_old, S_old) to
+// (delta, S): the old apex becomes a breakpoint (loading pushes a leg), breakpoints beyond the
+// new overlap leave contact (unloading pops them), and breakpoints outside the new Coulomb
+// cone |S - Phi| <= mu kappa (delta - zeta) slip and are popped; the slipped part becomes the
+// cone generator from the crossing point to the apex (a slip leg, slope mu kappa). Every leg is
+// pushed once and popped at most once: amortised O(1) per contact step. In one tangential
+// direction this is exactly Jäger's (and Mindlin-Deresiewicz's) solution; for turning
+// tangential paths the slipped annulus is taken to slip in one direction (that of the first
+// breakpoint left inside the cone), the approximation Kuhn's legs also make.
+//
+// The legs live in a contact frame (e1, e2 = h n x e1) carried with the pair by the same
+// tumble + twirl rotation as the incremental models' force, so they are never projected or
+// rescaled. The friction work is the work the bodies do on the springs over the step (the
+// trapezoid of the old and new force, as velocity Verlet applies it) minus the change of
+// their stored energy: springs that slip or leave contact dissipate, stuck ones do not.
+//
+// Memory budget: at most k_max_legs breakpoints (jager_max_legs may lower it). A new leg whose
+// slope dPhi/dzeta differs from the previous leg's by less than jager_merge_tolerance x mu kappa
+// is merged into it; when the budget is full the interior breakpoint whose removal moves Phi
+// least is dropped (Kuhn 2011 merges nearly collinear legs the same way). tests/contact/test_jager.cpp measures the error.
+#pragma once
+#include <graintrace/contact/hertz_mindlin.hpp>
+#include <graintrace/contact/kinematics.hpp>
+#include <graintrace/contact/law.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string_view>
+
+namespace graintrace::contact {
+
+struct JagerModel {
+  static constexpr int k_max_legs = 12;  ///< breakpoints a contact can hold (compile-time budget)
+
+  static constexpr std::string_view name = "jager";
+  static constexpr std::string_view description =
+      "Hertz normal, full Cattaneo-Mindlin tangential history (Jager superposition: stack of loading legs in a "
+      "co-rotating contact frame), Coulomb slip at mu f_n";
+  static constexpr std::array<LawParam, 5> parameters = {
+      k_shear_modulus, k_poisson_ratio, k_friction,
+      LawParam{"jager_max_legs", "1", 12.0, 2.0, static_cast<double>(k_max_legs), false,
+               "memory budget: loading legs kept per contact (at most 12)", LawParamKind::integer},
+      LawParam{"jager_merge_tolerance", "1", 1.0e-3, 0.0, 1.0, false,
+               "merge a new leg into the previous one when their slopes dPhi/dzeta differ by less than this x mu kappa "
+               "(0: only exact continuations)"}};
+  static constexpr std::array<HistoryField, 10> history_fields = {
+      HistoryField{"tangential_force", "N", 3, true, "elastic tangential force on the second body at the last step"},
+      HistoryField{"frame_axis", "1", 3, true, "contact-frame axis e1 (unit, in the contact plane)"},
+      HistoryField{"frame_handedness", "1", 1, true, "h in e2 = h n x e1"},
+      HistoryField{"slip", "m", 2, false, "S: tangential displacement of second relative to first since first touch, frame coordinates"},
+      HistoryField{"legs", "1", 1, false, "number of breakpoints held"},
+      HistoryField{"tangential_energy", "J", 1, false, "stored tangential elastic energy at the last step"},
+      HistoryField{"leg_depth", "m", k_max_legs, false, "breakpoint depth zeta_k (overlap at which its springs entered)"},
+      HistoryField{"leg_position", "m", 2 * k_max_legs, false, "breakpoint Phi_k, frame coordinates (x, y per leg)"},
+      HistoryField{"leg_integral", "m1.5", 2 * k_max_legs, false, "int_0^zeta_k Phi zeta^-1/2 dzeta, frame coordinates"},
+      HistoryField{"leg_integral_square", "m2.5", k_max_legs, false, "int_0^zeta_k |Phi|^2 zeta^-1/2 dzeta"}};
+
+  /// The per-contact history (field order as history_fields). Scalar only (see max_lanes).
+  template <class T>
+  struct History {
+    V3<T> tangential_force;
+    V3<T> frame_axis;
+    T frame_handedness;
+    T slip[2];
+    T legs;
+    T tangential_energy;
+    T leg_depth[k_max_legs];
+    T leg_position[2 * k_max_legs];
+    T leg_integral[2 * k_max_legs];
+    T leg_integral_square[k_max_legs];
+  };
+  /// The leg stack is data-dependent (pushes, pops, merges): evaluate runs one contact at a time.
+  static constexpr int max_lanes = 1;
+
+  struct Constants {
+    double effective_young;  ///< E*, Pa
+    double effective_shear;  ///< G*, Pa
+    double friction;         ///< mu, 1
+    double mu_kappa;         ///< mu (2 - nu) / (2 (1 - nu)): Coulomb slope of a spring's displacement vs depth, 1
+    double shear_modulus;    ///< G, Pa
+    double poisson_ratio;    ///< nu, 1
+    int max_legs;            ///< budget, <= k_max_legs
+    double merge_tolerance;  ///< 1
+  };
+
+  [[nodiscard]] static Constants prepare(const ContactLaw& law) {
+    const double g = law.value("shear_modulus");
+    const double nu = law.value("poisson_ratio");
+    const double mu = law.value("friction");
+    return {effective_young_modulus(g, nu),
+            effective_shear_modulus(g, nu),
+            mu,
+            mu * (2.0 - nu) / (2.0 * (1.0 - nu)),
+            g,
+            nu,
+            static_cast<int>(law.value("jager_max_legs")),
+            law.value("jager_merge_tolerance")};
+  }
+
+  // ---- the leg stack ------------------------------------------------------------------------
+  /// A breakpoint with its integrals from 0.
+  struct Leg {
+    double depth;        ///< zeta, m
+    double p[2];         ///< Phi, m
+    double i1[2];        ///< int Phi zeta^-1/2, m^1.5
+    double i2;           ///< int |Phi|^2 zeta^-1/2, m^2.5
+  };
+
+  /// Integrals over [a, b] of Phi zeta^-1/2 and |Phi|^2 zeta^-1/2 for Phi linear from pa at a
+  /// to pb at b, in forms that stay accurate for b - a << a (short per-step legs).
+  struct Segment {
+    double i1[2];
+    double i2;
+  };
+  /// Weights of int_a^b (1, s, s^2) zeta^-1/2 dzeta with s = (zeta - a)/(b - a): j0, w1, w2.
+  static void segment_weights(double a, double b, double& j0, double& w1, double& w2) {
+    const double sa = std::sqrt(a);
+    const double sb = std::sqrt(b);
+    const double d = sb + sa > 0.0 ? (b - a) / (sb + sa) : 0.0;  // sqrt(b) - sqrt(a)
+    j0 = 2.0 * d;
+    const double den = d + 2.0 * sa;
+    if (den > 0.0) {
+      w1 = 2.0 * d * (d / 3.0 + sa) / den;
+      w2 = 2.0 * d * (d * d / 5.0 + sa * d + 4.0 * a / 3.0) / (den * den);
+    } else {
+      w1 = w2 = 0.0;
+    }
+  }
+  [[nodiscard]] static Segment segment(double a, double b, const double pa[2], const double pb[2]) {
+    double j0 = 0.0, w1 = 0.0, w2 = 0.0;
+    segment_weights(a, b, j0, w1, w2);
+    const double dx = pb[0] - pa[0];
+    const double dy = pb[1] - pa[1];
+    Segment s;
+    s.i1[0] = pa[0] * j0 + dx * w1;
+    s.i1[1] = pa[1] * j0 + dy * w1;
+    s.i2 = (pa[0] * pa[0] + pa[1] * pa[1]) * j0 + 2.0 * (pa[0] * dx + pa[1] * dy) * w1 + (dx * dx + dy * dy) * w2;
+    return s;
+  }
+
+  /// A working copy of a contact's stack (the history record holds it field by field).
+  struct Stack {
+    Leg leg[k_max_legs + 1];  ///< one spare slot for the push before a budget merge
+    int size = 0;
+
+    void load(const History<double>& h) {
+      size = static_cast<int>(h.legs);
+      for (int k = 0; k < size; ++k) {
+        leg[k] = {h.leg_depth[k],
+                  {h.leg_position[2 * k], h.leg_position[2 * k + 1]},
+                  {h.leg_integral[2 * k], h.leg_integral[2 * k + 1]},
+                  h.leg_integral_square[k]};
+      }
+    }
+    void store(History<double>& h) const {
+      h.legs = size;
+      for (int k = 0; k < k_max_legs; ++k) {
+        const bool used = k < size;
+        h.leg_depth[k] = used ? leg[k].depth : 0.0;
+        h.leg_position[2 * k] = used ? leg[k].p[0] : 0.0;
+        h.leg_position[2 * k + 1] = used ? leg[k].p[1] : 0.0;
+        h.leg_integral[2 * k] = used ? leg[k].i1[0] : 0.0;
+        h.leg_integral[2 * k + 1] = used ? leg[k].i1[1] : 0.0;
+        h.leg_integral_square[k] = used ? leg[k].i2 : 0.0;
+      }
+    }
+    [[nodiscard]] const Leg& top() const { return leg[size - 1]; }
+    /// Recompute the integrals of legs [from, size) from their predecessors.
+    void integrate_from(int from) {
+      for (int k = std::max(from, 1); k < size; ++k) {
+        const Leg& a = leg[k - 1];
+        Leg& b = leg[k];
+        const Segment s = segment(a.depth, b.depth, a.p, b.p);
+        b.i1[0] = a.i1[0] + s.i1[0];
+        b.i1[1] = a.i1[1] + s.i1[1];
+        b.i2 = a.i2 + s.i2;
+      }
+      if (from <= 0 && size > 0) leg[0].i1[0] = leg[0].i1[1] = leg[0].i2 = 0.0;
+    }
+    /// |Phi_k - line(Phi_{k-1} -> next)| at zeta_k (m): what dropping breakpoint k moves Phi by.
+    [[nodiscard]] double deviation(int k, const Leg& next) const {
+      const Leg& a = leg[k - 1];
+      const Leg& b = leg[k];
+      const double span = next.depth - a.depth;
+      if (!(span > 0.0)) return 0.0;
+      const double t = (b.depth - a.depth) / span;
+      const double ex = b.p[0] - (a.p[0] + t * (next.p[0] - a.p[0]));
+      const double ey = b.p[1] - (a.p[1] + t * (next.p[1] - a.p[1]));
+      return std::sqrt(ex * ex + ey * ey);
+    }
+    /// |slope(k-1 -> k) - slope(k -> next)| / (mu kappa): how far leg k bends the profile.
+    [[nodiscard]] double bend(int k, const Leg& next, double mu_kappa) const {
+      const Leg& a = leg[k - 1];
+      const Leg& b = leg[k];
+      const double d1 = b.depth - a.depth;
+      const double d2 = next.depth - b.depth;
+      if (!(d1 > 0.0) || !(d2 > 0.0) || !(mu_kappa > 0.0)) return k_unbounded;
+      const double gx = (b.p[0] - a.p[0]) / d1 - (next.p[0] - b.p[0]) / d2;
+      const double gy = (b.p[1] - a.p[1]) / d1 - (next.p[1] - b.p[1]) / d2;
+      return std::sqrt(gx * gx + gy * gy) / mu_kappa;
+    }
+    /// Push breakpoint (depth, p): the top breakpoint is dropped when the new leg continues the
+    /// top leg's slope within tolerance (x mu kappa); when the budget is full, the interior
+    /// breakpoint whose removal moves Phi least is dropped.
+    void push(double depth, const double p[2], const Constants& c) {
+      Leg next{depth, {p[0], p[1]}, {0.0, 0.0}, 0.0};
+      if (size >= 2 && bend(size - 1, next, c.mu_kappa) <= c.merge_tolerance) --size;
+      leg[size++] = next;
+      if (size > c.max_legs) {
+        int best = 1;
+        double best_deviation = deviation(1, leg[2]);
+        for (int k = 2; k < size - 1; ++k) {
+          const double d = deviation(k, leg[k + 1]);
+          if (d < best_deviation) {
+            best_deviation = d;
+            best = k;
+          }
+        }
+        for (int k = best; k < size - 1; ++k) leg[k] = leg[k + 1];
+        --size;
+        integrate_from(best);
+      } else {
+        integrate_from(size - 1);
+      }
+    }
+  };
+
+  /// The point on the line from leg `inside` (within the cone) to `outside` where it meets
+  /// the Coulomb cone of apex (delta, s): |s - Phi| = mu kappa (delta - zeta). Returns t in [0, t_max].
+  [[nodiscard]] static double cone_crossing(const Leg& inside, const Leg& outside, double delta, const double s[2],
+                                            double mu_kappa) {
+    const double dz = outside.depth - inside.depth;
+    const double t_max = dz > 0.0 ? std::min(1.0, (delta - inside.depth) / dz) : 1.0;
+    const double ax = s[0] - inside.p[0], ay = s[1] - inside.p[1];
+    const double bx = inside.p[0] - outside.p[0], by = inside.p[1] - outside.p[1];
+    const double r0 = mu_kappa * (delta - inside.depth);
+    const double r1 = mu_kappa * dz;
+    auto excess = [&](double t) {  // > 0 outside the cone
+      const double x = ax + t * bx, y = ay + t * by;
+      const double r = r0 - r1 * t;
+      return x * x + y * y - r * std::abs(r);
+    };
+    // Quadratic |A + t B|^2 = (r0 - r1 t)^2 on [0, t_max], with bisection as the safeguard.
+    const double qa = bx * bx + by * by - r1 * r1;
+    const double qb = 2.0 * (ax * bx + ay * by + r0 * r1);
+    const double qc = ax * ax + ay * ay - r0 * r0;
+    auto in_range = [&](double t) { return t >= 0.0 && t <= t_max && std::isfinite(t); };
+    double t = -1.0;
+    if (std::abs(qa) <= 1e-12 * (std::abs(qb) + std::abs(qc))) {
+      if (qb != 0.0) t = -qc / qb;
+    } else {
+      const double disc = qb * qb - 4.0 * qa * qc;
+      if (disc >= 0.0) {
+        const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
+        const double t1 = q / qa;
+        const double t2 = q != 0.0 ? qc / q : -1.0;
+        if (in_range(t1) && (!in_range(t2) || t1 < t2)) {
+          t = t1;
+        } else if (in_range(t2)) {
+          t = t2;
+        }
+      }
+    }
+    if (!in_range(t) || std::abs(excess(t)) > 1e-9 * (r0 * r0 + ax * ax + ay * ay)) {
+      double lo = 0.0, hi = t_max;  // excess(lo) <= 0 < excess(hi)
+      for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (excess(mid) > 0.0 ? hi : lo) = mid;
+      }
+      t = lo;
+    }
+    return t;
+  }
+
+  /// Forces of a touching pair (k.overlap > 0); updates `history`.
+  [[nodiscard]] static ModelOutput<double> evaluate(const Constants& c, const PairKinematics<double>& k,
+                                                    History<double>& h) {
+    using namespace simd;
+    const V3<double>& n = k.normal;
+    const double delta = k.overlap;
+    const double sqrt_r = std::sqrt(k.effective_radius);
+    const double mk = c.mu_kappa;
+    Stack st;
+    double delta_old = k.previous_overlap;
+    double s_old[2];
+    double energy_old;
+    double t_old[2] = {0.0, 0.0};
+    V3<double> e1;
+    if (delta_old <= 0.0) {  // first touch: an empty history
+      delta_old = 0.0;
+      s_old[0] = s_old[1] = 0.0;
+      energy_old = 0.0;
+      const double ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);
+      const V3<double> axis = ax <= ay && ax <= az ? V3<double>{1, 0, 0} : (ay <= az ? V3<double>{0, 1, 0} : V3<double>{0, 0, 1});
+      e1 = axpy(axis, -dot(axis, n), n);
+      h.frame_handedness = 1.0;
+      st.size = 1;
+      st.leg[0] = Leg{0.0, {0.0, 0.0}, {0.0, 0.0}, 0.0};
+    } else {
+      s_old[0] = h.slip[0];
+      s_old[1] = h.slip[1];
+      energy_old = h.tangential_energy;
+      // The last force in frame coordinates (the frame turns with the pair, so they persist).
+      const V3<double> e2_old = scale(h.frame_handedness, cross(k.previous_normal, h.frame_axis));
+      t_old[0] = dot(h.tangential_force, h.frame_axis);
+      t_old[1] = dot(h.tangential_force, e2_old);
+      e1 = carry_with_contact_plane(h.frame_axis, k.previous_normal, n, k.twirl_angle);
+      e1 = axpy(e1, -dot(e1, n), n);  // keep it in the plane against rounding drift
+      st.load(h);
+    }
+    e1 = scale(1.0 / std::sqrt(norm2(e1)), e1);
+    const V3<double> e2 = scale(h.frame_handedness, cross(n, e1));
+
+    // The tangential increment of the step, in frame coordinates.
+    const double vn = dot(k.relative_velocity, n);
+    const V3<double> vt = axpy(k.relative_velocity, -vn, n);
+    const double du[2] = {dot(vt, e1) * k.time_step, dot(vt, e2) * k.time_step};
+    double s[2] = {s_old[0] + du[0], s_old[1] + du[1]};
+
+    // 1. The old apex becomes a breakpoint of the trial profile.
+    if (st.top().depth < delta_old) st.push(delta_old, s_old, c);
+    // 2. Breakpoints at or beyond the new overlap leave contact.
+    Leg popped{};
+    bool any_popped = false;
+    while (st.size > 1 && st.top().depth >= delta) {
+      popped = st.top();
+      --st.size;
+      any_popped = true;
+    }
+    // 3. Breakpoints outside the new Coulomb cone slip.
+    auto outside = [&](const Leg& l) {
+      const double x = s[0] - l.p[0], y = s[1] - l.p[1];
+      const double r = mk * (delta - l.depth);
+      return x * x + y * y > r * r;
+    };
+    while (st.size > 0 && outside(st.top())) {
+      popped = st.top();
+      --st.size;
+      any_popped = true;
+    }
+    ModelOutput<double> out;
+    out.sliding = false;
+    if (st.size == 0) {  // full slip: every spring at the limit, slipping along the centre's trial displacement
+      const double x = s[0] - popped.p[0], y = s[1] - popped.p[1];
+      const double norm = std::sqrt(x * x + y * y);
+      const double r = mk * delta;
+      const double p0[2] = {s[0] - r * x / norm, s[1] - r * y / norm};
+      st.size = 1;
+      st.leg[0] = Leg{0.0, {p0[0], p0[1]}, {0.0, 0.0}, 0.0};
+      out.sliding = true;
+    } else if (any_popped) {  // partial slip: the cone generator from the crossing point to the apex
+      const Leg inside = st.top();
+      const double t = cone_crossing(inside, popped, delta, s, mk);
+      const double depth = inside.depth + t * (popped.depth - inside.depth);
+      if (depth > inside.depth) {
+        const double pc[2] = {inside.p[0] + t * (popped.p[0] - inside.p[0]), inside.p[1] + t * (popped.p[1] - inside.p[1])};
+        st.push(depth, pc, c);
+      }
+    }
+    // 4. Keep S and Phi near zero (the energy is a difference of their moments).
+    if (s[0] * s[0] + s[1] * s[1] > 256.0 * mk * mk * delta * delta) {
+      const double shift[2] = {s[0], s[1]};
+      for (int j = 0; j < st.size; ++j) {
+        st.leg[j].p[0] -= shift[0];
+        st.leg[j].p[1] -= shift[1];
+      }
+      s[0] = s[1] = 0.0;
+      st.integrate_from(0);
+    }
+
+    // 5. Force and energy from the integrals up to the apex.
+    const Leg& top = st.top();
+    const Segment last = segment(top.depth, delta, top.p, s);
+    const double i1[2] = {top.i1[0] + last.i1[0], top.i1[1] + last.i1[1]};
+    const double i2 = top.i2 + last.i2;
+    const double root_delta = std::sqrt(delta);
+    const double tx = -4.0 * c.effective_shear * sqrt_r * (2.0 * root_delta * s[0] - i1[0]);
+    const double ty = -4.0 * c.effective_shear * sqrt_r * (2.0 * root_delta * s[1] - i1[1]);
+    const double energy =
+        2.0 * c.effective_shear * sqrt_r * (2.0 * root_delta * (s[0] * s[0] + s[1] * s[1]) - 2.0 * (s[0] * i1[0] + s[1] * i1[1]) + i2);
+
+    // Friction work: the work the bodies did on the springs over the step (trapezoid, as
+    // velocity Verlet applies the force) minus the change of their stored energy.
+    const double work_in = -0.5 * ((t_old[0] + tx) * du[0] + (t_old[1] + ty) * du[1]);
+    out.friction_work = work_in - (energy - energy_old);
+    out.rescale_work = 0.0;
+
+    const double a = sqrt_r * root_delta;
+    out.normal_force = 4.0 / 3.0 * c.effective_young * a * delta;
+    out.normal_stiffness = 2.0 * c.effective_young * a;
+    out.tangential_stiffness = 8.0 * c.effective_shear * a;
+    out.tangential_force = add(scale(tx, e1), scale(ty, e2));
+    out.force = axpy(out.tangential_force, out.normal_force, n);
+
+    h.tangential_force = out.tangential_force;
+    h.frame_axis = e1;
+    h.slip[0] = s[0];
+    h.slip[1] = s[1];
+    h.tangential_energy = energy;
+    st.store(h);
+    return out;
+  }
+
+  /// No-slip tangential stiffness 8 G* sqrt(R* delta), N/m.
+  [[nodiscard]] static double tangential_stiffness(const Constants& c, double overlap, double effective_radius) {
+    return mindlin_stiffness(c.effective_shear, overlap, effective_radius);
+  }
+  [[nodiscard]] static Vec3 tangential_force(const History<double>& h) { return to_vec3(h.tangential_force); }
+
+  /// Elastic energy: (8/15) E* sqrt(R*) delta^(5/2) + the springs' stored tangential energy, J.
+  [[nodiscard]] static ElasticEnergy elastic_energy(const Constants& c, const History<double>& h, double overlap,
+                                                    double effective_radius) {
+    if (overlap <= 0.0) return {};
+    const double a = std::sqrt(effective_radius * overlap);
+    return {8.0 / 15.0 * c.effective_young * a * overlap * overlap, h.tangential_energy};
+  }
+
+  /// As hertz_mindlin (same normal law), s.
+  [[nodiscard]] static double critical_time_step(const Constants& c, double min_radius, double min_mass, double density,
+                                                 double max_overlap) {
+    return hertz_critical_time_step(c.effective_young, c.shear_modulus, c.poisson_ratio, min_radius, min_mass, density,
+                                    max_overlap);
+  }
+};
+
+}  // namespace graintrace::contact
