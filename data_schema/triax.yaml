@@ -79,7 +79,8 @@ datasets:
   /series/elastic_energy: {dtype: float64, shape: [T], unit: J}
   /series/boundary_work: {dtype: float64, shape: [T], unit: J, description: "cumulative"}
   /series/friction_work: {dtype: float64, shape: [T], unit: J, description: "cumulative"}
-  /series/damping_work: {dtype: float64, shape: [T], unit: J, description: "cumulative"}
+  /series/damping_work: {dtype: float64, shape: [T], unit: J, description: "cumulative: viscous contact, local and body damping"}
+  /series/rescale_work: {dtype: float64, shape: [T], unit: J, description: "cumulative: energy the model's own history update removed from the tangential springs (hertz_mindlin's k_t change with the contact radius; 0 for jager)"}
   /series/energy_balance_error: {dtype: float64, shape: [T], unit: J}
   /series/unbalanced_force_ratio: {dtype: float64, shape: [T], unit: "1"}
   /series/inertial_number: {dtype: float64, shape: [T], unit: "1"}

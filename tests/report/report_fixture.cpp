@@ -167,6 +167,7 @@ void replace_series(const std::filesystem::path& path, const std::vector<Sample>
   series.write("boundary_work", zero, {t}, "J");
   series.write("friction_work", fw, {t}, "J");
   series.write("damping_work", zero, {t}, "J");
+  series.write("rescale_work", zero, {t}, "J");
   series.write("energy_balance_error", zero, {t}, "J");
   series.write("unbalanced_force_ratio", ub, {t}, "1");
   series.write("inertial_number", in, {t}, "1");

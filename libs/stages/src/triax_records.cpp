@@ -32,6 +32,7 @@ void Series::add(const dem::Diagnostics& d, const geom::Vec3& strain) {
   boundary_work_.push_back(d.boundary_work);
   friction_work_.push_back(d.friction_work);
   damping_work_.push_back(d.damping_work);
+  rescale_work_.push_back(d.rescale_work);
   energy_error_.push_back(d.energy_balance_error);
   unbalanced_.push_back(d.unbalanced_force_ratio);
   inertial_.push_back(d.inertial_number);
@@ -66,6 +67,7 @@ void Series::write(const io::Group& root) const {
       {{"boundary_work", 1, "J"}, &boundary_work_},
       {{"friction_work", 1, "J"}, &friction_work_},
       {{"damping_work", 1, "J"}, &damping_work_},
+      {{"rescale_work", 1, "J"}, &rescale_work_},
       {{"energy_balance_error", 1, "J"}, &energy_error_},
       {{"unbalanced_force_ratio", 1, "1"}, &unbalanced_},
       {{"inertial_number", 1, "1"}, &inertial_},
@@ -85,7 +87,7 @@ void Series::read(const io::Group& root) {
       {"deviator_stress", &deviator_}, {"void_ratio", &void_ratio_}, {"coordination", &coordination_},
       {"coordination_no_rattlers", &coordination_nr_}, {"kinetic_energy", &kinetic_}, {"elastic_energy", &elastic_},
       {"boundary_work", &boundary_work_}, {"friction_work", &friction_work_}, {"damping_work", &damping_work_},
-      {"energy_balance_error", &energy_error_}, {"unbalanced_force_ratio", &unbalanced_},
+      {"rescale_work", &rescale_work_}, {"energy_balance_error", &energy_error_}, {"unbalanced_force_ratio", &unbalanced_},
       {"inertial_number", &inertial_}, {"sliding_fraction", &sliding_}};
   for (auto& [name, data] : columns) *data = g.read<double>(name);
 }

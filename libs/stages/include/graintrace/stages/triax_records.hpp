@@ -32,7 +32,7 @@ class Series {
   std::int64_t interval_;
   std::vector<std::int64_t> step_, contact_count_;
   std::vector<double> time_, strain_, stress_, pressure_, deviator_, void_ratio_, coordination_, coordination_nr_,
-      kinetic_, elastic_, boundary_work_, friction_work_, damping_work_, energy_error_, unbalanced_, inertial_,
+      kinetic_, elastic_, boundary_work_, friction_work_, damping_work_, rescale_work_, energy_error_, unbalanced_, inertial_,
       sliding_;
 };
 
