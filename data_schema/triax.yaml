@@ -9,8 +9,10 @@ description: >
   eps_11 < 0). Stress is compression-positive, components (11, 22, 33, 12, 13, 23).
   /series: diagnostics every `interval` steps. /journal: every contact creation (kind 0) and
   extinction (kind 1), and every crossing from weak to strong (kind 2) and back (kind 3),
-  where strong means a normal force above the mean normal force of all touching contacts at
-  that step; crossings are checked every `strong_check_interval` steps. contact_count holds
+  where strong means a normal force above strong_force_ratio x the mean normal force of all
+  touching contacts (the mean of the force evaluation before that step's, which is the one
+  the kernel judges the step against); crossings are checked every `strong_check_interval`
+  steps. contact_count holds
   each particle's number of contacts just after the event. /journal/initial lists the
   contacts touching at the start of loading. /snapshots/<name>: the particles and contacts at
   a listed strain (attribute `strain`) with everything needed for kinematic increments
@@ -24,7 +26,14 @@ description: >
   of the [S, 2, ...] datasets is the first particle (smaller id), 1 the second. position
   holds the centres unwrapped across the periodic boundary (the second as the first plus the
   branch vector); displacement_increment and rotation_increment are the changes since the
-  previous sample (zero at the first), the rotation as the vector of q q_prev^-1.
+  previous sample (zero at the first), the rotation as the vector of q q_prev^-1. Every
+  track group must hold what gt-kinematics reads (strain, body_point, normal, orientation,
+  displacement_increment, rotation_increment, contact_radius, sliding, and the group
+  attributes); step, contact_point, overlap, normal_force, tangential_force and position are
+  written by gt-triax but optional, as no stage needs them. /journal/mean_normal_force is
+  the strong threshold the event's crossing was judged against: strong_force_ratio x the
+  mean normal force of the evaluation before (the kernel's threshold for that step), so a
+  kind-2 record has normal_force above it and a kind-3 crossing at or below it.
 dimensions:
   T: series samples
   E: journal events
@@ -90,7 +99,7 @@ datasets:
   /journal/particle_id: {dtype: int64, shape: [E, 2], unit: ""}
   /journal/sub_sphere: {dtype: int32, shape: [E, 2], unit: ""}
   /journal/normal_force: {dtype: float64, shape: [E], unit: N}
-  /journal/mean_normal_force: {dtype: float64, shape: [E], unit: N, description: "strong threshold at the event"}
+  /journal/mean_normal_force: {dtype: float64, shape: [E], unit: N, description: "strong threshold the event was judged against (strong_force_ratio x mean)"}
   /journal/contact_count: {dtype: int32, shape: [E, 2], unit: "", description: "contacts of each particle just after the event"}
   /journal/initial/particle_id: {dtype: int64, shape: [I, 2], unit: ""}
   /journal/initial/sub_sphere: {dtype: int32, shape: [I, 2], unit: ""}
@@ -114,16 +123,16 @@ datasets:
   /snapshots/*/contact_tangential_displacement: {dtype: float64, shape: [Q*, 3], unit: m}
   /snapshots/*/contact_sliding: {dtype: uint8, shape: [Q*], unit: ""}
   /tracks/*/step: {dtype: int64, shape: [S*], unit: "", required: false}
-  /tracks/*/strain: {dtype: float64, shape: [S*], unit: "1", required: false, description: "-eps11"}
+  /tracks/*/strain: {dtype: float64, shape: [S*], unit: "1", description: "-eps11"}
   /tracks/*/contact_point: {dtype: float64, shape: [S*, 3], unit: m, required: false, description: "world frame, beside the unwrapped first centre"}
-  /tracks/*/body_point: {dtype: float64, shape: [S*, 2, 3], unit: m, required: false, description: "contact point - centre, rotated into each particle's body frame"}
-  /tracks/*/normal: {dtype: float64, shape: [S*, 3], unit: "1", required: false, description: "unit normal, first to second"}
+  /tracks/*/body_point: {dtype: float64, shape: [S*, 2, 3], unit: m, description: "contact point - centre, rotated into each particle's body frame"}
+  /tracks/*/normal: {dtype: float64, shape: [S*, 3], unit: "1", description: "unit normal, first to second"}
   /tracks/*/overlap: {dtype: float64, shape: [S*], unit: m, required: false}
-  /tracks/*/contact_radius: {dtype: float64, shape: [S*], unit: m, required: false, description: "patch radius sqrt(R* overlap), R* = R1 R2 / (R1 + R2)"}
+  /tracks/*/contact_radius: {dtype: float64, shape: [S*], unit: m, description: "patch radius sqrt(R* overlap), R* = R1 R2 / (R1 + R2)"}
   /tracks/*/normal_force: {dtype: float64, shape: [S*], unit: N, required: false}
   /tracks/*/tangential_force: {dtype: float64, shape: [S*, 3], unit: N, required: false, description: "elastic tangential force on the second"}
-  /tracks/*/sliding: {dtype: uint8, shape: [S*], unit: "", required: false}
+  /tracks/*/sliding: {dtype: uint8, shape: [S*], unit: ""}
   /tracks/*/position: {dtype: float64, shape: [S*, 2, 3], unit: m, required: false, description: "centres, unwrapped"}
-  /tracks/*/orientation: {dtype: float64, shape: [S*, 2, 4], unit: "1", required: false, description: "w, x, y, z; body to world"}
-  /tracks/*/displacement_increment: {dtype: float64, shape: [S*, 2, 3], unit: m, required: false}
-  /tracks/*/rotation_increment: {dtype: float64, shape: [S*, 2, 3], unit: rad, required: false}
+  /tracks/*/orientation: {dtype: float64, shape: [S*, 2, 4], unit: "1", description: "w, x, y, z; body to world"}
+  /tracks/*/displacement_increment: {dtype: float64, shape: [S*, 2, 3], unit: m}
+  /tracks/*/rotation_increment: {dtype: float64, shape: [S*, 2, 3], unit: rad}

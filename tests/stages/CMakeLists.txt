@@ -2,5 +2,5 @@
 add_executable(graintrace_stages_tests test_programs.cpp test_tracks.cpp)
 target_link_libraries(graintrace_stages_tests PRIVATE graintrace::stages GTest::gtest_main graintrace_warnings)
 target_compile_definitions(graintrace_stages_tests PRIVATE GT_BIN_DIR="$<TARGET_FILE_DIR:gt-triax>")
-add_dependencies(graintrace_stages_tests gt-pack gt-compact gt-triax)
+add_dependencies(graintrace_stages_tests gt-pack gt-compact gt-triax gt-journal)  # gt-journal checks a journal is consistent
 gtest_discover_tests(graintrace_stages_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

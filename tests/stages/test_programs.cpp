@@ -69,6 +69,54 @@ TEST(Programs, TriaxialRunWritesAValidBalancedJournal) {
   EXPECT_NEAR(sum / static_cast<double>(p.size()) / 1e5, 1.0, 0.1);
 }
 
+namespace {
+// Crossings recorded in `file` that lie on the wrong side of their own stored threshold
+// /journal/mean_normal_force: kind 2 needs normal_force > threshold, kind 3 normal_force <=
+// threshold (the strong test of the kernel, fn > threshold). A kind-3 record written for a
+// strong contact that parts (followed at the same step by its kind 1) is no crossing and is
+// skipped. Returns (wrong, crossings checked).
+std::pair<long, long> crossings_on_wrong_side(const io::Group& root) {
+  const auto step = root.read<std::int64_t>("journal/step");
+  const auto kind = root.read<std::uint8_t>("journal/kind");
+  const auto id = root.read<std::int64_t>("journal/particle_id");
+  const auto force = root.read<double>("journal/normal_force");
+  const auto threshold = root.read<double>("journal/mean_normal_force");
+  long wrong = 0, checked = 0;
+  for (std::size_t k = 0; k < kind.size(); ++k) {
+    if (kind[k] != 2 && kind[k] != 3) continue;
+    const bool parting = kind[k] == 3 && k + 1 < kind.size() && kind[k + 1] == 1 && step[k + 1] == step[k] &&
+                         id[2 * k + 2] == id[2 * k] && id[2 * k + 3] == id[2 * k + 1];
+    if (parting) continue;
+    ++checked;
+    if (kind[k] == 2 ? !(force[k] > threshold[k]) : !(force[k] <= threshold[k])) ++wrong;
+  }
+  return {wrong, checked};
+}
+}  // namespace
+
+TEST(Programs, JournalCrossingsLieOnTheRightSideOfTheirStoredThreshold) {
+  // Issue 8 §5 (independent re-analysis): 2786 of 31460 crossings lay on the wrong side of
+  // their own /journal/mean_normal_force, which held the mean updated after the step instead
+  // of the threshold the crossing was judged against. Exact: no crossing may be wrong, with
+  // crossings checked every step and every 7 steps.
+  const std::string state = compacted();
+  for (const char* interval : {"1", "7"}) {
+    const std::string out = std::string("tj") + interval + ".h5";
+    const Result r = run("gt-triax -i " + state + " -o " + out + " --threads 1 --set final_strain=0.002 " +
+                         "--set strong_check_interval=" + interval);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const io::File file = io::open_checked((work_dir() / out).string(), {"graintrace.triax"});
+    const auto [wrong, checked] = crossings_on_wrong_side(file.root());
+    EXPECT_GT(checked, 10) << "strong_check_interval " << interval << ": too few crossings to test";
+    EXPECT_EQ(wrong, 0) << "strong_check_interval " << interval << ": " << wrong << " of " << checked
+                        << " crossings on the wrong side of their stored threshold";
+    // The journal is consistent (gt-journal refuses a contact made strong twice, which
+    // strong_check_interval = 1 used to write for contacts strong at the start).
+    const Result journal = run("gt-journal -i " + out + " -o j_" + out);
+    EXPECT_EQ(journal.exit_code, 0) << "strong_check_interval " << interval << ": " << journal.err;
+  }
+}
+
 TEST(Programs, TriaxRefusesAPackingAndBadParameters) {
   ASSERT_EQ(run("gt-pack --set count=20 -o loose.h5").exit_code, 0);
   const Result packing = run("gt-triax -i loose.h5 -o never.h5");

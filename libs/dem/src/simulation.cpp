@@ -137,7 +137,7 @@ void Simulation::ensure_started() {
     sys_.energy.started = true;
   }
   if (events && !events_.empty()) {
-    observer_->on_events(events_, options_.strong_force_ratio * mean_normal_force_);
+    observer_->on_events(events_, event_threshold_);
   }
   started_ = true;
 }
@@ -201,7 +201,7 @@ void Simulation::run(std::int64_t count) {
     sys_.time += dt_;
     check_health(options_.check_interval > 0 && sys_.step % options_.check_interval == 0);
     if constexpr (Events) {
-      if (!events_.empty()) observer_->on_events(events_, options_.strong_force_ratio * mean_normal_force_);
+      if (!events_.empty()) observer_->on_events(events_, event_threshold_);
     }
   }
 }
@@ -293,6 +293,9 @@ void Simulation::compute_forces(double increment_dt) {
   for (std::uint8_t k = 0; k < 27; ++k) offsets[k] = sys_.cell.image_offset(image_shift(k));
   const Mat3 l = sys_.cell.velocity_gradient();
   const double strong_threshold = options_.strong_force_ratio * mean_normal_force_;
+  // The events of this evaluation are judged against this threshold (the mean of the previous
+  // evaluation); it is what the observer gets, not the mean updated at the end of this call.
+  if constexpr (Events) event_threshold_ = strong_threshold;
   const std::int64_t event_step = sys_.step + (increment_dt > 0.0 ? 1 : 0);
   const double event_time = sys_.time + increment_dt;
 

@@ -145,7 +145,16 @@ void Journal::on_events(std::span<const dem::ContactEvent> events, double strong
       case dem::ContactEventKind::became_weak: {
         const bool strong = e.kind == dem::ContactEventKind::became_strong;
         if (check_interval_ == 1) {
+          // Written at once, but only when it changes the state the journal holds: the kernel's
+          // flags start without the strong state of /journal/initial/strong (a contact strong
+          // at the start crosses "to strong" at the first step), which was written twice.
+          const auto it = strength_.find({a, b});
+          if (strong == (it != strength_.end() && it->second.recorded)) break;
           append(e.step, strain, strong ? 2 : 3, a, b, e.normal_force, strong_threshold);
+          if (strong)
+            strength_[{a, b}] = {true, true, e.normal_force, strong_threshold};
+          else
+            strength_.erase(it);
           break;
         }
         auto [it, inserted] = strength_.try_emplace({a, b});

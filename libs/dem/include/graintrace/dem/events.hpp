@@ -32,7 +32,8 @@ struct ContactEvent {
 class ContactObserver {
  public:
   virtual ~ContactObserver() = default;
-  /// Called once per step that has events; `strong_threshold` is the force (N) used.
+  /// Called once per step that has events; `strong_threshold` is the force (N) this step's
+  /// strong/weak crossings were judged against (strong: normal force above it).
   virtual void on_events(std::span<const ContactEvent> events, double strong_threshold) = 0;
 };
 

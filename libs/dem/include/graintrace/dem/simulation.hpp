@@ -149,6 +149,7 @@ class Simulation {
   std::int64_t max_overlap_pair_ = -1;
   double stiffness_sum_ = 0.0;        ///< sum_c k_n |l|^2 at the last evaluation, N m
   double mean_normal_force_ = 0.0;    ///< over touching contacts at the last evaluation, N
+  double event_threshold_ = 0.0;      ///< strong threshold the last evaluation's events were judged against, N
   double step_friction_work_ = 0.0;
   double step_damping_work_ = 0.0;
   double step_local_damping_work_ = 0.0;
