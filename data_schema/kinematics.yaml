@@ -103,19 +103,19 @@ datasets:
   /large_strains/vector_standard_deviation: {dtype: float64, shape: [M], unit: "1"}
   /large_strains/xi1_counts: {dtype: float64, shape: [M, H], unit: "1"}
   /large_strains/xi1_density: {dtype: float64, shape: [M, H], unit: "1"}
-  /tracks/*/strain: {dtype: float64, shape: [S*], unit: "1", required: false, description: "-eps11"}
-  /tracks/*/elapsed_strain: {dtype: float64, shape: [S*], unit: "1", required: false}
-  /tracks/*/direction: {dtype: float64, shape: [S*, 2, 3], unit: "1", required: false, description: "unit body-frame contact point"}
-  /tracks/*/latitude: {dtype: float64, shape: [S*, 2], unit: deg, required: false}
-  /tracks/*/longitude: {dtype: float64, shape: [S*, 2], unit: deg, required: false}
-  /tracks/*/path_length: {dtype: float64, shape: [S*, 2], unit: m, required: false, description: "unfolded, cumulative"}
-  /tracks/*/normalized_path_length: {dtype: float64, shape: [S*, 2], unit: "1", required: false, description: "path_length / radius"}
-  /tracks/*/contact_radius: {dtype: float64, shape: [S*], unit: m, required: false}
-  /tracks/*/sliding: {dtype: uint8, shape: [S*], unit: "", required: false, description: "1: segment ending at the sample slips"}
-  /tracks/*/du_rigid: {dtype: float64, shape: [S*, 3], unit: m, required: false, description: "Eq. 1 per segment"}
-  /tracks/*/du_slip: {dtype: float64, shape: [S*, 3], unit: m, required: false, description: "tangential du_rigid per segment"}
-  /tracks/*/du_roll: {dtype: float64, shape: [S*, 3], unit: m, required: false, description: "Eq. 6 per segment"}
-  /tracks/*/roll_along: {dtype: float64, shape: [S*], unit: m, required: false}
-  /tracks/*/slip_along: {dtype: float64, shape: [S*], unit: m, required: false}
-  /tracks/*/cumulative_roll_along: {dtype: float64, shape: [S*], unit: m, required: false}
-  /tracks/*/cumulative_slip_along: {dtype: float64, shape: [S*], unit: m, required: false}
+  /tracks/*/strain: {dtype: float64, shape: [S*], unit: "1", description: "-eps11"}
+  /tracks/*/elapsed_strain: {dtype: float64, shape: [S*], unit: "1"}
+  /tracks/*/direction: {dtype: float64, shape: [S*, 2, 3], unit: "1", description: "unit body-frame contact point"}
+  /tracks/*/latitude: {dtype: float64, shape: [S*, 2], unit: deg}
+  /tracks/*/longitude: {dtype: float64, shape: [S*, 2], unit: deg}
+  /tracks/*/path_length: {dtype: float64, shape: [S*, 2], unit: m, description: "unfolded, cumulative"}
+  /tracks/*/normalized_path_length: {dtype: float64, shape: [S*, 2], unit: "1", description: "path_length / radius"}
+  /tracks/*/contact_radius: {dtype: float64, shape: [S*], unit: m}
+  /tracks/*/sliding: {dtype: uint8, shape: [S*], unit: "", description: "1: segment ending at the sample slips"}
+  /tracks/*/du_rigid: {dtype: float64, shape: [S*, 3], unit: m, description: "Eq. 1 per segment"}
+  /tracks/*/du_slip: {dtype: float64, shape: [S*, 3], unit: m, description: "tangential du_rigid per segment"}
+  /tracks/*/du_roll: {dtype: float64, shape: [S*, 3], unit: m, description: "Eq. 6 per segment"}
+  /tracks/*/roll_along: {dtype: float64, shape: [S*], unit: m}
+  /tracks/*/slip_along: {dtype: float64, shape: [S*], unit: m}
+  /tracks/*/cumulative_roll_along: {dtype: float64, shape: [S*], unit: m}
+  /tracks/*/cumulative_slip_along: {dtype: float64, shape: [S*], unit: m}

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <fstream>
 
+#include "graintrace/core/error.hpp"
 #include "graintrace/core/sha256.hpp"
+#include "graintrace/io/schema.hpp"
 #include "run_program.hpp"
 #include "triax_fixture.hpp"
 
@@ -53,6 +55,46 @@ TEST(AnalysisBadInput, MissingSnapshotDataset) {
   f.omit = "/snapshots/0a/contact_point";
   graintrace::fixture::write_triax(scratch("no_point.h5"), f);
   expect_refused("gt-kinematics -i no_point.h5", {"no_point.h5", "/snapshots/0a/contact_point"});
+}
+
+// Issue 8 §5: every /tracks/* dataset was optional, so a track without, e.g., body_point
+// passed validation and gt-kinematics failed later while reading it. Each dataset
+// gt-kinematics reads is now required: the file is refused at open, naming it.
+TEST(AnalysisBadInput, TrackMissingADatasetGtKinematicsNeeds) {
+  graintrace::fixture::TriaxFixture f;
+  graintrace::fixture::FixtureTrack t;
+  for (int s = 0; s < 3; ++s) {
+    t.strain.push_back(0.001 * s);
+    t.body_point.push_back({Eigen::Vector3d(0.5, 0, 0), Eigen::Vector3d(-0.5, 0, 0)});
+    t.position.push_back({Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(2, 1, 1)});
+    t.displacement_increment.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+    t.rotation_increment.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+    t.orientation.push_back({Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity()});
+    t.normal.push_back(Eigen::Vector3d::UnitX());
+    t.contact_radius.push_back(0.01);
+    t.sliding.push_back(0);
+  }
+  f.tracks = {t};
+  graintrace::fixture::write_triax(scratch("tracked_ok.h5"), f);
+  ASSERT_EQ(run_program("gt-kinematics -i tracked_ok.h5 -o tracked_ok_kinematics.h5").exit_code, 0);
+  for (const char* name : {"strain", "body_point", "normal", "orientation", "displacement_increment",
+                           "rotation_increment", "contact_radius", "sliding"}) {
+    SCOPED_TRACE(name);
+    f.omit = std::string("/tracks/0/") + name;
+    graintrace::fixture::write_triax(scratch("no_track_data.h5"), f);
+    const std::string where = "dataset /tracks/0/" + std::string(name) + " is missing";
+    EXPECT_THROW(
+        {
+          try {
+            (void)graintrace::io::open_checked(scratch("no_track_data.h5").string(), {"graintrace.triax"});
+          } catch (const graintrace::Error& e) {
+            EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+            throw;
+          }
+        },
+        graintrace::Error);
+    expect_refused("gt-kinematics -i no_track_data.h5", {"no_track_data.h5", where});
+  }
 }
 
 TEST(AnalysisBadInput, UnknownParameter) {

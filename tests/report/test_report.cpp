@@ -98,6 +98,10 @@ void write_track(const io::Group& root) {
   g.write("sliding", std::vector<std::uint8_t>{0, 1, 0}, {3}, "");
   g.write("cumulative_roll_along", std::vector<double>{0, 0.02, 0.03}, {3}, "m");
   g.write("cumulative_slip_along", std::vector<double>{0, 0.01, 0.01}, {3}, "m");
+  // The rest of what gt-kinematics writes (kinematics.yaml requires every track dataset).
+  g.write("direction", std::vector<double>(18, 0.0), {3, 2, 3}, "1");
+  for (const char* name : {"du_rigid", "du_slip", "du_roll"}) g.write(name, std::vector<double>(9, 0.0), {3, 3}, "m");
+  for (const char* name : {"roll_along", "slip_along"}) g.write(name, std::vector<double>(3, 0.0), {3}, "m");
 }
 
 void write_kinematics_input(const std::string& name, bool tracks = false) {
