@@ -1,7 +1,7 @@
 # Output of gt-journal: contact longevities, creation / separation rates and the persistence
 # of strong contacts, from the contact journal of a triax file.
 schema: graintrace.journal
-version: 1
+version: 2
 description: >
   Paper "Contact Longevity" (Table 2) and "Persistence of Strong Contacts" (Fig. 8); the
   definitions are those of libs/analysis/README.md (Journal). Strains: longevities are elapsed
@@ -17,10 +17,23 @@ description: >
   per logarithmic bin of /longevity_edges; histogram_density = count / (total x bin width).
   rates/: per strain interval, lives created and ended, the strain-averaged number alive and
   the rates count / (mean_count x interval width) (Table 2 footnote b); the population's
-  attributes creation_rate / separation_rate are the rates over the whole loading.
-  /strong: the contacts strong (normal force above the mean) at s = reference_strain, and for
-  each elapsed strain the number (persisted) and fraction that stayed strong without
-  interruption through [reference, reference + elapsed]; fraction is NaN past the end.
+  attributes creation_rate / separation_rate are the rates over the whole loading. The
+  intervals are rate_interval wide from strain_start (or the explicit rate_edges) and the
+  last one ends at strain_end; a last interval that the end of loading would clip to less
+  than rate_tail_merge_fraction (default 1 %) of its width is merged into the one before,
+  which then ends at strain_end (so no row rests on a sliver of strain such as a one-step
+  overshoot of the target strain).
+  /strong: the contacts strong (normal force above the mean) at s = reference_strain
+  (s = -eps11, positive in compression, as everywhere in graintrace analysis outputs), and
+  for each elapsed strain the number (persisted) and fraction that stayed strong without
+  interruption through [reference, reference + elapsed]. Where reference + elapsed lies
+  past the end of loading (or the reference was not reached) neither is observed: persisted
+  and fraction are NaN there (persisted is float64 for that reason; elsewhere it holds a
+  whole number).
+history:
+  1: first version
+  2: /strong/persisted is float64, NaN past the end of loading (was int64 holding the censored
+     count there); rate intervals no longer end in a sliver row (rate_tail_merge_fraction)
 dimensions:
   B: longevity histogram bins
   B1: longevity histogram edges (B + 1)
@@ -90,5 +103,5 @@ datasets:
   /neighbours/rates/creation_rate: {dtype: float64, shape: [R], unit: "1"}
   /neighbours/rates/separation_rate: {dtype: float64, shape: [R], unit: "1"}
   /strong/elapsed: {dtype: float64, shape: [S], unit: "1", description: "elapsed d eps11 after the reference"}
-  /strong/persisted: {dtype: int64, shape: [S], unit: ""}
-  /strong/fraction: {dtype: float64, shape: [S], unit: "1"}
+  /strong/persisted: {dtype: float64, shape: [S], unit: "", description: "whole-number count; NaN past the end of loading"}
+  /strong/fraction: {dtype: float64, shape: [S], unit: "1", description: "NaN past the end of loading"}

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
                "... and at most this many just after the parting makes the contact collisional")
       .real("rate_interval", d.rate_interval, "1", "width of the rate intervals in -eps11 (used when rate_edges is empty)")
       .real_list("rate_edges", {}, "1", "explicit increasing rate-interval edges in -eps11 (overrides rate_interval)")
+      .real("rate_tail_merge_fraction", d.rate_tail_merge_fraction, "1",
+            "a last interval clipped by the end of loading to less than this fraction of its width joins the one before")
       .real("strong_reference_strain", d.strong_reference_strain, "1",
             "-eps11 at which the strong subset is taken (paper: 0.01)")
       .real_list("strong_elapsed", d.strong_elapsed, "1", "elapsed strains d eps11 of the persistence curve (Fig. 8)")
@@ -43,6 +45,9 @@ int main(int argc, char** argv) {
     o.collision_max_contacts_at_parting = static_cast<std::int32_t>(p.integer("collision_max_contacts_at_parting"));
     o.rate_interval = p.real("rate_interval");
     o.rate_edges = p.real_list("rate_edges");
+    o.rate_tail_merge_fraction = p.real("rate_tail_merge_fraction");
+    if (!(o.rate_tail_merge_fraction >= 0 && o.rate_tail_merge_fraction < 1))
+      throw bad_input("key 'rate_tail_merge_fraction': must be in [0, 1)");
     o.strong_reference_strain = p.real("strong_reference_strain");
     o.strong_elapsed = p.real_list("strong_elapsed");
     o.strong_by_pair = p.boolean("strong_by_pair");

@@ -172,6 +172,68 @@ TEST(Journal, StrongPersistenceCrafted) {
   EXPECT_DOUBLE_EQ(sp.fraction[3], 1.0 / 3.0);
   EXPECT_DOUBLE_EQ(sp.fraction[4], 0.0);
   EXPECT_TRUE(std::isnan(sp.fraction[5]));
+  // Counts where observed; none past the end of loading (issue 8 §5: it held a count there).
+  ASSERT_EQ(sp.persisted.size(), 6u);
+  const std::vector<std::size_t> kept = {3, 2, 1, 1, 0};
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    ASSERT_TRUE(sp.persisted[k].has_value()) << k;
+    EXPECT_EQ(*sp.persisted[k], kept[k]) << k;
+  }
+  EXPECT_FALSE(sp.persisted[5].has_value());
+}
+
+// A contact still strong at the end of loading must not make a count past the end: S2
+// stays strong to the end at 0.05, so the old censored count at horizon 0.06 was 1.
+TEST(Journal, StrongPersistedPastTheEndHasNoValue) {
+  std::vector<JournalEvent> initial = {ev(0, 0, C, 1, 2), ev(0, 0, S, 1, 2)};
+  ga::JournalOptions o;
+  o.strong_elapsed = {0.01, 0.05};
+  const auto r = ga::analyse_journal(o, 0.0, initial, {}, -0.05);
+  ASSERT_EQ(r.strong.persisted.size(), 2u);
+  ASSERT_TRUE(r.strong.persisted[0].has_value());
+  EXPECT_EQ(*r.strong.persisted[0], 1u);
+  EXPECT_DOUBLE_EQ(r.strong.fraction[0], 1.0);
+  EXPECT_FALSE(r.strong.persisted[1].has_value());
+  EXPECT_TRUE(std::isnan(r.strong.fraction[1]));
+}
+
+// Issue 8 §5: loading that overshoots the last edge by one step (end 0.0100000676 with
+// 0.005-wide intervals) made a third row [0.010, 0.0100000676] with no events and rate 0.
+// A last row clipped below rate_tail_merge_fraction (1 %) of its width joins the previous
+// one, which then ends at the end of loading; its exposure gains the sliver's 2 δ (C and F
+// alive), so creation rate 2 / (0.011 + 2 δ). Tolerance 1e-10 relative. A tail of 8 % of
+// the width is kept as its own row.
+TEST(Journal, EndSliverJoinsTheLastRateInterval) {
+  Crafted j;
+  const double delta = 6.76e-8, end = 0.010 + delta;
+  const auto check = [&](const ga::JournalOptions& o) {
+    const auto r = ga::analyse_journal(o, 0.0, j.initial, j.events, -end);
+    const auto& rates = r.contacts.rates;
+    ASSERT_EQ(rates.size(), 2u);
+    EXPECT_DOUBLE_EQ(rates[1].strain_begin, 0.005);
+    EXPECT_DOUBLE_EQ(rates[1].strain_end, end);
+    EXPECT_EQ(rates[1].created, 2u);
+    EXPECT_EQ(rates[1].separated, 1u);
+    EXPECT_NEAR(rates[1].creation_rate, 2.0 / (0.011 + 2 * delta), 1e-10 * rates[1].creation_rate);
+    EXPECT_NEAR(rates[1].mean_count, (0.011 + 2 * delta) / (0.005 + delta), 1e-10);
+  };
+  {
+    SCOPED_TRACE("uniform");
+    check(crafted_options());
+  }
+  {
+    SCOPED_TRACE("explicit edges past the end");
+    auto o = crafted_options();
+    o.rate_edges = {0.0, 0.005, 0.010, 0.015, 0.020};
+    check(o);
+  }
+  const auto kept = ga::analyse_journal(crafted_options(), 0.0, j.initial, j.events, -0.0104);
+  ASSERT_EQ(kept.contacts.rates.size(), 3u);
+  EXPECT_DOUBLE_EQ(kept.contacts.rates[2].strain_begin, 0.010);
+  EXPECT_DOUBLE_EQ(kept.contacts.rates[2].strain_end, 0.0104);
+  auto bad = crafted_options();
+  bad.rate_tail_merge_fraction = 1.0;
+  EXPECT_THROW(ga::JournalAnalyzer(bad, 0.0), graintrace::Error);
 }
 
 // Journal errors name the step and contact: parting a contact that is not alive, steps

@@ -93,9 +93,40 @@ TEST(GtJournal, KnownLifetimes) {
   EXPECT_DOUBLE_EQ(fraction[0], 1.0);
   EXPECT_DOUBLE_EQ(fraction[1], 0.5);
   EXPECT_TRUE(std::isnan(fraction[2])) << "past the end of loading";
+  // persisted: counts where observed, NaN past the end (issue 8 §5: it held the censored
+  // count 1 of (4,5), still strong at the end); float64 as journal.yaml version 2 says.
+  EXPECT_EQ(f.root().dataset_dtype("strong/persisted"), io::Dtype::float64);
+  const auto persisted = f.root().read<double>("strong/persisted");
+  ASSERT_EQ(persisted.size(), 3u);
+  EXPECT_EQ(persisted[0], 2.0);
+  EXPECT_EQ(persisted[1], 1.0);
+  EXPECT_TRUE(std::isnan(persisted[2])) << "past the end of loading: " << persisted[2];
   EXPECT_NEAR(attr(f, "summary", "strain_end"), 0.01, 1e-12);
   EXPECT_EQ(count(f, "summary", "events"), 6);
   EXPECT_EQ(f.root().open_group("provenance").string_attribute("program"), "gt-journal");
+}
+
+// Issue 8 §5: the end of loading one step past 0.01 (-eps11 = 0.0100000676) left a rate row
+// [0.010, 0.0100000676] with no events and rate 0. It joins the row before (rate_interval
+// 0.005, rate_tail_merge_fraction 1 %): two rows, the last ending at strain_end. One life,
+// (4,5), is alive in the sliver, so that row's int N ds = 0.009 + δ and its separation rate
+// 2 / (0.009 + δ). Tolerance 1e-9 relative.
+TEST(GtJournal, EndSliverJoinsTheLastRateInterval) {
+  auto f = known_journal();
+  const double delta = 6.76e-8;
+  f.final_strain = -(0.01 + delta);
+  fixture::write_triax(scratch("sliver.h5"), f);
+  const auto r = run_program("gt-journal -i sliver.h5 -o sliver_journal.h5" + k_common);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::File out = io::open_checked(scratch("sliver_journal.h5").string(), {"graintrace.journal"});
+  const io::Group rates = out.root().open_group("contacts/rates");
+  const auto begin = rates.read<double>("strain_begin");
+  const auto end = rates.read<double>("strain_end");
+  const auto separation = rates.read<double>("separation_rate");
+  ASSERT_EQ(begin.size(), 2u);
+  EXPECT_NEAR(begin[1], 0.005, 1e-15);
+  EXPECT_NEAR(end[1], 0.01 + delta, 1e-15);
+  EXPECT_NEAR(separation[1], 2 / (0.009 + delta), 1e-9 * separation[1]);
 }
 
 TEST(GtJournal, CollisionalFilter) {

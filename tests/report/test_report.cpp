@@ -70,7 +70,7 @@ void write_journal_input(const std::string& name) {
         strong.set_attribute("strong_at_reference", std::int64_t{40});
         strong.set_attribute("alive_at_reference", std::int64_t{100});
         strong.write("elapsed", std::vector<double>{0.001, 0.01, 0.1}, {3}, "1");
-        strong.write("persisted", std::vector<std::int64_t>{36, 19, 3}, {3}, "");
+        strong.write("persisted", std::vector<double>{36, 19, 3}, {3}, "");
         strong.write("fraction", std::vector<double>{0.9, 0.475, 0.075}, {3}, "1");
       },
       {{"B", 3}, {"B1", 4}, {"R", 2}, {"S", 3}}, "collision_filter: true\nstrong_reference_strain: 0.01\n");

@@ -327,8 +327,12 @@ JournalEvent normalised(JournalEvent e) {
 }
 }  // namespace
 
-JournalAnalyzer::JournalAnalyzer(JournalOptions options, double start_strain)
-    : state_(std::make_unique<State>(std::move(options), start_strain)) {}
+JournalAnalyzer::JournalAnalyzer(JournalOptions options, double start_strain) {
+  if (!(options.rate_tail_merge_fraction >= 0.0 && options.rate_tail_merge_fraction < 1.0)) {
+    throw bad_input("journal: rate_tail_merge_fraction must be in [0, 1)");
+  }
+  state_ = std::make_unique<State>(std::move(options), start_strain);
+}
 JournalAnalyzer::~JournalAnalyzer() = default;
 JournalAnalyzer::JournalAnalyzer(JournalAnalyzer&&) noexcept = default;
 JournalAnalyzer& JournalAnalyzer::operator=(JournalAnalyzer&&) noexcept = default;
@@ -434,18 +438,36 @@ JournalResult JournalAnalyzer::finish(double end_strain) {
     } else {
       n = st.grid.fixed_size();
     }
+    std::vector<double> exposures;
     for (std::size_t k = 0; k < n; ++k) {
       RateInterval iv;
+      const double nominal = st.grid.upper(static_cast<long>(k)) - st.grid.lower(static_cast<long>(k));
       iv.strain_begin = std::max(st.grid.lower(static_cast<long>(k)), st.s_start);
       iv.strain_end = std::min(st.grid.upper(static_cast<long>(k)), s_end);
-      const double width = iv.strain_end - iv.strain_begin;
       const double exposure = k < pop.exposure.size() ? pop.exposure[k] : 0.0;
       iv.created = k < pop.created.size() ? static_cast<std::size_t>(pop.created[k]) : 0;
       iv.separated = k < pop.separated.size() ? static_cast<std::size_t>(pop.separated[k]) : 0;
-      iv.mean_count = width > 0.0 ? exposure / width : k_nan;
-      iv.creation_rate = exposure > 0.0 ? static_cast<double>(iv.created) / exposure : k_nan;
-      iv.separation_rate = exposure > 0.0 ? static_cast<double>(iv.separated) / exposure : k_nan;
+      // A sliver left at the end of loading (width below rate_tail_merge_fraction of the
+      // nominal width, or none) joins the interval before it: its rates would rest on an
+      // exposure of almost nothing.
+      const bool sliver = !(iv.strain_end - iv.strain_begin >= o.rate_tail_merge_fraction * nominal);
+      if (sliver && iv.strain_end >= s_end && !r.rates.empty()) {
+        RateInterval& previous = r.rates.back();
+        previous.strain_end = std::max(previous.strain_end, iv.strain_end);
+        previous.created += iv.created;
+        previous.separated += iv.separated;
+        exposures.back() += exposure;
+        continue;
+      }
       r.rates.push_back(iv);
+      exposures.push_back(exposure);
+    }
+    for (std::size_t k = 0; k < r.rates.size(); ++k) {
+      RateInterval& iv = r.rates[k];
+      const double width = iv.strain_end - iv.strain_begin;
+      iv.mean_count = width > 0.0 ? exposures[k] / width : k_nan;
+      iv.creation_rate = exposures[k] > 0.0 ? static_cast<double>(iv.created) / exposures[k] : k_nan;
+      iv.separation_rate = exposures[k] > 0.0 ? static_cast<double>(iv.separated) / exposures[k] : k_nan;
     }
     return r;
   };
@@ -464,11 +486,13 @@ JournalResult JournalAnalyzer::finish(double end_strain) {
     for (const auto& [key, lost] : st.snapshot) {
       if (lost > horizon) ++kept;
     }
-    sp.persisted.push_back(kept);
-    const bool observed = st.snapshot_taken && horizon <= s_end && !st.snapshot.empty();
-    sp.fraction.push_back(observed ? static_cast<double>(kept) /
-                                         static_cast<double>(st.snapshot.size())
-                                   : k_nan);
+    // Past the end of loading the count is censored (contacts not yet lost may still be), so
+    // it is not reported at all.
+    const bool observed = st.snapshot_taken && horizon <= s_end;
+    sp.persisted.push_back(observed ? std::optional<std::size_t>(kept) : std::nullopt);
+    sp.fraction.push_back(observed && !st.snapshot.empty()
+                              ? static_cast<double>(kept) / static_cast<double>(st.snapshot.size())
+                              : k_nan);
   }
   return out;
 }

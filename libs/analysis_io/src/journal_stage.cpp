@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <limits>
 
 #include "graintrace/analysis_io/output.hpp"
 #include "graintrace/analysis_io/triax_reader.hpp"
@@ -111,8 +112,12 @@ void write_journal_file(const std::filesystem::path& path, const analysis::Journ
     strong.set_attribute("strong_at_reference", static_cast<std::int64_t>(s.strong_at_reference));
     strong.set_attribute("alive_at_reference", static_cast<std::int64_t>(s.alive_at_reference));
     write_reals(strong, "elapsed", s.elapsed, "1");
-    std::vector<std::int64_t> persisted(s.persisted.begin(), s.persisted.end());
-    write_integers(strong, "persisted", persisted, "");
+    // A count past the end of loading is not observed: NaN, as the schema allows (not the
+    // censored count of contacts still strong at the end).
+    std::vector<double> persisted;
+    for (const auto& kept : s.persisted)
+      persisted.push_back(kept ? static_cast<double>(*kept) : std::numeric_limits<double>::quiet_NaN());
+    write_reals(strong, "persisted", persisted, "");
     write_reals(strong, "fraction", s.fraction, "1");
   });
 }

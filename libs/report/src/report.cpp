@@ -829,7 +829,7 @@ class Builder {
     }
     const auto elapsed = strong.read<double>("elapsed");
     const auto fraction = strong.read<double>("fraction");
-    const auto persisted = strong.read<std::int64_t>("persisted");
+    const auto persisted = strong.read<double>("persisted");  // NaN past the end of loading
     Table t{"Strong contacts at −ε11 = " + format_percent(reference, 3) + ": " +
                 format_count(strong.integer_attribute("strong_at_reference")) + " of " +
                 format_count(strong.integer_attribute("alive_at_reference")) + " touching (paper: reference −ε11 = " +
@@ -842,7 +842,8 @@ class Builder {
       std::string paper = "—";
       if (std::abs(elapsed[k] - 0.01) < 1e-12) paper = format_percent(pv("fig8.fraction_at_0.01.spheres").value, 3);
       if (std::abs(elapsed[k] - 0.1) < 1e-12) paper = format_percent(pv("fig8.fraction_at_0.1.spheres").value, 3);
-      t.rows.push_back({format_number(elapsed[k], 3), format_count(persisted[k]), format_percent(fraction[k], 3), paper});
+      const std::string kept = std::isfinite(persisted[k]) ? format_count(std::llround(persisted[k])) : "— (past the end)";
+      t.rows.push_back({format_number(elapsed[k], 3), kept, format_percent(fraction[k], 3), paper});
     }
     for (double at : {0.01, 0.1}) {
       const bool listed = std::any_of(elapsed.begin(), elapsed.end(), [&](double e) { return std::abs(e - at) < 1e-12; });

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -56,6 +57,10 @@ struct JournalOptions {
   double rate_interval = 1e-3;
   /// Explicit, increasing rate-interval edges in s = −ε11 (overrides `rate_interval`).
   std::vector<double> rate_edges;
+  /// A last interval that the end of loading clips to less than this fraction of its
+  /// nominal width (e.g. [0.020, 0.0200000676] when loading overshoots 0.02 by one step)
+  /// is merged into the one before it, which then ends at the end of loading.
+  double rate_tail_merge_fraction = 0.01;
   /// Lower edge of the longevity histogram, |Δε11|.
   double longevity_histogram_min = 1e-7;
   /// Upper edge of the longevity histogram, |Δε11|.
@@ -114,8 +119,10 @@ struct StrongPersistence {
   std::size_t strong_at_reference = 0;  ///< strong contacts (or pairs) at the reference
   std::size_t alive_at_reference = 0;   ///< contacts alive at the reference
   std::vector<double> elapsed;      ///< Δε11 after the reference
-  std::vector<std::size_t> persisted;   ///< stayed strong through all of [ref, ref + Δε11]
-  std::vector<double> fraction;     ///< persisted / strong_at_reference; NaN past the end
+  /// Stayed strong through all of [ref, ref + Δε11]; no value where ref + Δε11 lies past
+  /// the end of loading (or the reference was not reached): that count is not observed.
+  std::vector<std::optional<std::size_t>> persisted;
+  std::vector<double> fraction;     ///< persisted / strong_at_reference; NaN where persisted has no value
 };
 
 /// Result of `JournalAnalyzer::finish`.
