@@ -11,7 +11,10 @@ description: >
   /provenance/inputs/<k>, the path and SHA-256 of each input file. /provenance/run holds what
   varies from run to run (command line, host, start and finish time, wall seconds), kept apart
   so comparisons of results can skip it. Every dataset has a `unit` attribute (SI; "1" for
-  dimensionless numbers, "" for identifiers and flags).
+  dimensionless numbers, "" for identifiers and flags). Strain sign: the simulation records
+  eps11 (negative in compression); in the analysis outputs (journal, kinematics, graph) every
+  reference_strain, elapsed_strain and interval edge is s = -eps11 (compression positive, as
+  the paper plots), and a dataset named `strain` says in its description which it holds.
 dimensions: {}
 groups:
   /:

@@ -238,3 +238,58 @@ TEST(Graph, ResultsIndependentOfThreadCount) {
     EXPECT_EQ(std::memcmp(&one.second[k].intensity, &three.second[k].intensity, sizeof(double)), 0);
   }
 }
+
+namespace {
+// Periodic ring of 6 particles on x in a cell of length 6 (one particle per site, branch
+// vectors through the image for the closing pair), node k at x[k]; `label[k]` renumbers
+// the nodes so the breadth-first order can be changed without changing the geometry.
+ga::ContactGraph periodic_ring(const std::vector<double>& x, const std::vector<std::uint32_t>& label) {
+  std::vector<ga::GraphContact> c;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const std::size_t next = (k + 1) % x.size();
+    const double branch = next == 0 ? x[next] + 6.0 - x[k] : x[next] - x[k];
+    c.push_back({label[k], label[next], 1.0, Vector3d(branch, 0, 0)});
+  }
+  return ga::ContactGraph::build(x.size(), c);
+}
+}  // namespace
+
+// Issue 8 §5: with Q = node 3 at x = 3.4 opposite P = node 0 at x = 0, both 3-hop paths are
+// shortest; one reaches Q's image at l = +3.4, the other at l = −2.6. The definition takes
+// the nearer, −2.6, whatever the numbering (the first breadth-first path gave +3.4 here).
+// E = diag(−0.01, 0, 0) and du'_Q = (0.001, 0, 0): χ_03 = 1 + δ/(e l) = 1 + 0.1/2.6 (other
+// opposite pairs (1,4), (2,5) are ties ±3 with du' = 0: χ = 1). Tolerance 1e-12.
+TEST(Graph, ChiTakesTheNearestShortestPathImage) {
+  const std::vector<double> x = {0.0, 1.0, 2.0, 3.4, 4.0, 5.0};
+  const Eigen::Matrix3d e = Vector3d(-0.01, 0.0, 0.0).asDiagonal();
+  for (const std::vector<std::uint32_t>& label :
+       {std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5}, std::vector<std::uint32_t>{0, 5, 4, 3, 2, 1},
+        std::vector<std::uint32_t>{3, 0, 5, 1, 4, 2}}) {
+    SCOPED_TRACE(::testing::PrintToString(label));
+    const auto g = periodic_ring(x, label);
+    std::vector<Vector3d> du(6, Vector3d::Zero());
+    du[label[3]] = Vector3d(0.001, 0, 0);
+    const auto chi = ga::chi_by_distance(g, du, e, 3);
+    ASSERT_EQ(chi.size(), 3u);
+    EXPECT_EQ(chi[0].multiple_images, 0u);
+    EXPECT_EQ(chi[1].multiple_images, 0u);
+    EXPECT_EQ(chi[2].chi.count(), 3u);
+    EXPECT_EQ(chi[2].multiple_images, 3u);
+    EXPECT_NEAR(chi[2].chi.max(), 1.0 + 0.1 / 2.6, 1e-12);
+    EXPECT_NEAR(chi[2].chi.min(), 1.0, 1e-12);
+  }
+}
+
+// Cell size limit: cube of edge 10 has half width 5; a sheared cell with columns (10,0,0),
+// (5,10,0), (0,0,10) has widths 10 (x3), 10 (x2 faces) and V/|b × c| = 1000/√12500 across
+// the faces spanned by b, c (closed form; tolerance 1e-12). With branch 1, d = 5 fits the
+// cube (5 × 1 = 5, not above) and d = 6 does not.
+TEST(Graph, HalfCellWidthAndDistanceLimit) {
+  EXPECT_NEAR(ga::half_cell_width(10.0 * Eigen::Matrix3d::Identity()), 5.0, 1e-12);
+  Eigen::Matrix3d sheared;
+  sheared << 10, 5, 0, 0, 10, 0, 0, 0, 10;
+  EXPECT_NEAR(ga::half_cell_width(sheared), 0.5 * 1000.0 / std::sqrt(12500.0), 1e-12);
+  EXPECT_FALSE(ga::cell_limits_distance(5, 1.0, 5.0));
+  EXPECT_TRUE(ga::cell_limits_distance(6, 1.0, 5.0));
+  EXPECT_NEAR(ga::mean_branch_length(periodic_ring({0.0, 1.0, 2.0, 3.4, 4.0, 5.0}, {0, 1, 2, 3, 4, 5})), 1.0, 1e-12);
+}

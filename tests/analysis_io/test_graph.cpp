@@ -116,4 +116,23 @@ TEST(GtGraph, AffineLatticeGivesChiOne) {
   EXPECT_LT(rho[1], 1.0);
   const auto elapsed = root.read<double>("force_chains/elapsed_strain");
   EXPECT_NEAR(elapsed[1], 0.02, 1e-12);
+  // Cell size (graph.yaml version 2): branch 1, half width 2, so distances >= 3 are flagged;
+  // the 4-periodic rows reach both images of the node 2 sites away (distance 2 onwards).
+  EXPECT_EQ(root.read<double>("chi/mean_branch_length"), (std::vector<double>{1.0}));
+  EXPECT_EQ(root.read<double>("chi/half_cell_width"), (std::vector<double>{2.0}));
+  EXPECT_EQ(root.read<std::uint8_t>("chi/cell_limited"), (std::vector<std::uint8_t>{0, 0, 1, 1, 1, 1, 1, 1}));
+  const auto multiple = root.read<std::int64_t>("chi/multiple_images");
+  EXPECT_EQ(multiple[0], 0);
+  EXPECT_GT(multiple[1], 0);
+}
+
+// Issue 8 §5: /force_chains@reference_strain was eps11 (negative) while journal.h5 gives
+// /strong@reference_strain as s = -eps11. Both are s now: the reference 1a at eps11 = -0.02
+// reads 0.02 (exact).
+TEST(GtGraph, ReferenceStrainIsCompressionPositive) {
+  fixture::write_triax(scratch("lattice_ref.h5"), lattice_file());
+  const auto r = run_program("gt-graph -i lattice_ref.h5 -o graph_ref.h5 --set chain_reference=1a");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::File f = io::open_checked(scratch("graph_ref.h5").string(), {"graintrace.graph"});
+  EXPECT_EQ(f.root().open_group("force_chains").real_attribute("reference_strain"), 0.02);
 }

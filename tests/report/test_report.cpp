@@ -152,10 +152,11 @@ void write_graph_input(const std::string& name) {
         chi.write("count", std::vector<std::int64_t>(8, 10), {1, 8}, "");
         chi.write("standard_deviation", std::vector<double>{1.7, 1.2, 1.0, 0.9, 0.8, 0.7, 0.6, 0.45}, {1, 8}, "1");
         chi.write("mean", std::vector<double>(8, 0.98), {1, 8}, "1");
+        chi.write("cell_limited", std::vector<std::uint8_t>{0, 0, 0, 0, 0, 0, 1, 1}, {1, 8}, "");
         const io::Group fc = ensure_group(root, "force_chains");
         fc.set_attribute("computed", std::int64_t{1});
         fc.set_attribute("reference", std::string("0a"));
-        fc.set_attribute("reference_strain", -0.06);
+        fc.set_attribute("reference_strain", 0.06);  // s = -eps11 (graph.yaml version 2)
         fc.set_attribute("hop_distance", std::int64_t{6});
         fc.set_attribute("top_fraction", 0.1);
         fc.write("elapsed_strain", std::vector<double>{0.001, 0.02}, {2}, "1");
@@ -253,7 +254,10 @@ TEST_F(GtReport, FullReportHasEverySectionAndTheFixtureNumbers) {
   EXPECT_TRUE(contains(md, "| du_centers,t | Eq. 2 | 6.25 | 0.5 |"));
   EXPECT_TRUE(contains(md, "| du_roll | Eq. 6 | 15.8 | 0.5 |"));  // 13.75 + 2, large strains
   EXPECT_TRUE(contains(md, "| 0.01 | 19 | 47.5 % | 42 % |"));
-  EXPECT_TRUE(contains(md, "| 0a | 0 % | 8 | 1.7 | 0.45 | 0.98 |"));
+  // graph.yaml version 2: a distance the cell is too small for is marked (here 7 and 8).
+  EXPECT_TRUE(contains(md, "| 0a | 0 % | 8 | 1.7 | 0.45 (cell-limited) | 0.98 |"));
+  EXPECT_TRUE(contains(md, "first: 7 hops at 0a"));
+  EXPECT_TRUE(contains(md, "Dominant chains at 0a (−ε11 = 6 %)"));  // reference_strain is s = −ε11
   EXPECT_TRUE(contains(md, "| 0b | 0.001 | 0.55 | 3 / 5 | < 0.6 |"));
   // Scene from compacted.h5: 4 particles, median diameter 0.5 mm, recorded parameters.
   EXPECT_TRUE(contains(md, "| median diameter D50 (2 × radius, by number) | 0.5 mm |"));

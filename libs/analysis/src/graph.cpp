@@ -31,15 +31,67 @@ struct Workspace {
   std::vector<std::uint8_t> settled;
   std::vector<std::uint32_t> touched;
   std::vector<std::uint8_t> is_target;
+  std::vector<std::vector<Eigen::Vector3d>> images;  // distinct shortest-path branch sums per node
 
   explicit Workspace(std::size_t n)
       : hops(n, -1), rel(n, Eigen::Vector3d::Zero()), dist(n, k_inf), path_edges(n, -1),
         settled(n, 0), is_target(n, 0) {}
 
+  /// BFS from `source` to depth `max_depth` that keeps, for every node v reached, the
+  /// distinct branch sums of all shortest paths source → v (`images[v]`: one per periodic
+  /// image of v reached in hops[v] hops; sums within `tolerance` are one image), and sets
+  /// rel[v] to the shortest of them (ties: smaller x, then y, then z).
+  void bfs_images(const ContactGraph& g, std::uint32_t source, int max_depth, double tolerance) {
+    if (images.size() != hops.size()) images.resize(hops.size());
+    for (std::uint32_t v : order) {
+      hops[v] = -1;
+      images[v].clear();
+    }
+    order.clear();
+    hops[source] = 0;
+    images[source].assign(1, Eigen::Vector3d::Zero());
+    order.push_back(source);
+    const double tolerance2 = tolerance * tolerance;
+    for (std::size_t head = 0; head < order.size(); ++head) {
+      const std::uint32_t u = order[head];
+      // Every predecessor of u lies one level up and was expanded before u: images[u] is complete.
+      const Eigen::Vector3d* best = &images[u].front();
+      for (const auto& l : images[u]) {
+        const double a = l.squaredNorm(), b = best->squaredNorm();
+        if (a < b || (a == b && std::lexicographical_compare(l.data(), l.data() + 3, best->data(), best->data() + 3)))
+          best = &l;
+      }
+      rel[u] = *best;
+      if (max_depth >= 0 && hops[u] >= max_depth) continue;
+      const auto nb = g.neighbours(u);
+      const auto br = g.branches(u);
+      for (std::size_t k = 0; k < nb.size(); ++k) {
+        const std::uint32_t v = nb[k];
+        if (hops[v] < 0) {
+          hops[v] = hops[u] + 1;
+          order.push_back(v);
+        } else if (hops[v] != hops[u] + 1) {
+          continue;
+        }
+        auto& into = images[v];
+        for (const auto& l : images[u]) {
+          const Eigen::Vector3d candidate = l + br[k];
+          const bool known = std::any_of(into.begin(), into.end(), [&](const Eigen::Vector3d& x) {
+            return (x - candidate).squaredNorm() <= tolerance2;
+          });
+          if (!known) into.push_back(candidate);
+        }
+      }
+    }
+  }
+
   /// BFS from `source` to depth `max_depth` (negative: unbounded); fills hops, order and
   /// (if `track_rel`) the position of each node relative to the source along the BFS tree.
   void bfs(const ContactGraph& g, std::uint32_t source, int max_depth, bool track_rel) {
-    for (std::uint32_t v : order) hops[v] = -1;
+    for (std::uint32_t v : order) {
+      hops[v] = -1;
+      if (!images.empty()) images[v].clear();
+    }
     order.clear();
     hops[source] = 0;
     if (track_rel) rel[source].setZero();
@@ -324,6 +376,7 @@ std::vector<ChiAtDistance> chi_by_distance(const ContactGraph& graph,
   if (max_distance < 1) throw bad_input("chi: max_distance must be at least 1");
   const std::size_t blocks = block_count(n);
   const auto width = static_cast<std::size_t>(max_distance) + 1;
+  const double tolerance = 1e-6 * mean_branch_length(graph);  // rounding << this << a lattice vector
   std::vector<std::vector<ChiAtDistance>> partial(blocks, std::vector<ChiAtDistance>(width));
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t b = 0; b < blocks; ++b) {
@@ -331,10 +384,11 @@ std::vector<ChiAtDistance> chi_by_distance(const ContactGraph& graph,
     auto& acc = partial[b];
     for (std::size_t s = b * k_block; s < std::min(n, (b + 1) * k_block); ++s) {
       const auto src = static_cast<std::uint32_t>(s);
-      ws.bfs(graph, src, max_distance, true);
+      ws.bfs_images(graph, src, max_distance, tolerance);
       for (std::uint32_t v : ws.order) {
         if (v <= src) continue;
         auto& slot = acc[static_cast<std::size_t>(ws.hops[v])];
+        if (ws.images[v].size() > 1) ++slot.multiple_images;
         const Eigen::Vector3d ideal = strain_increment * ws.rel[v];  // du_ideal^PQ, Eq. 9
         const double norm2 = ideal.squaredNorm();
         if (!(norm2 > 0.0)) {
@@ -353,9 +407,40 @@ std::vector<ChiAtDistance> chi_by_distance(const ContactGraph& graph,
     for (const auto& p : partial) {
       o.chi.merge(p[static_cast<std::size_t>(d)].chi);
       o.degenerate += p[static_cast<std::size_t>(d)].degenerate;
+      o.multiple_images += p[static_cast<std::size_t>(d)].multiple_images;
     }
   }
   return out;
+}
+
+double mean_branch_length(const ContactGraph& graph) {
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::uint32_t u = 0; u < graph.node_count(); ++u) {
+    const auto nb = graph.neighbours(u);
+    const auto br = graph.branches(u);
+    for (std::size_t k = 0; k < nb.size(); ++k) {
+      if (nb[k] <= u) continue;
+      sum += br[k].norm();
+      ++count;
+    }
+  }
+  return count > 0 ? sum / static_cast<double>(count) : 0.0;
+}
+
+double half_cell_width(const Eigen::Matrix3d& lattice) {
+  // Width across the faces spanned by a_j, a_k: V / |a_j × a_k|.
+  const double volume = std::abs(lattice.determinant());
+  double width = k_inf;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d face = lattice.col((i + 1) % 3).cross(lattice.col((i + 2) % 3));
+    if (face.norm() > 0.0) width = std::min(width, volume / face.norm());
+  }
+  return 0.5 * width;
+}
+
+bool cell_limits_distance(int distance, double mean_branch, double half_width) {
+  return static_cast<double>(distance) * mean_branch > half_width;
 }
 
 std::vector<Eigen::Vector3d> displacement_fluctuations(

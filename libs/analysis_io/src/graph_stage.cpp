@@ -60,10 +60,21 @@ ChiResult chi_at(const io::File& file, const SnapshotPair& pair, const GraphStag
   const Mat3 E = strain_increment(a, b);
   std::vector<Vec3> fluctuation = displacements(a, b);
   for (std::size_t i = 0; i < fluctuation.size(); ++i) fluctuation[i] -= E * a.position[i];
-  ChiResult r{pair, analysis::chi_by_distance(net.graph, fluctuation, E, options.max_distance),
-              a.id.size() - net.removed, net.removed};
+  ChiResult r{pair,
+              analysis::chi_by_distance(net.graph, fluctuation, E, options.max_distance),
+              a.id.size() - net.removed,
+              net.removed,
+              analysis::mean_branch_length(net.graph),
+              analysis::half_cell_width(a.cell)};
   spdlog::info("chi at {} (-eps11 = {:.4g}): {} particles, {} rattlers", pair.a.name, 0.0 - pair.a.strain, r.particles,
                r.rattlers);
+  int first_limited = 0;
+  for (int d = options.max_distance; d >= 1 && analysis::cell_limits_distance(d, r.mean_branch_length, r.half_cell_width); --d)
+    first_limited = d;
+  if (first_limited > 0)
+    spdlog::warn("chi at {}: hop distances >= {} exceed half the cell width ({:.4g} m) at {:.4g} m per hop: shortest paths "
+                 "can reach other periodic images (/chi/cell_limited)",
+                 pair.a.name, first_limited, r.half_cell_width, r.mean_branch_length);
   return r;
 }
 
@@ -147,20 +158,26 @@ void write_graph_file(const std::filesystem::path& path, const GraphResult& resu
     const std::size_t g = result.chi.size();
     const auto d = static_cast<std::size_t>(options.max_distance);
     std::vector<std::string> names;
-    std::vector<double> strain, mean, std_dev, min, max;
-    std::vector<std::int64_t> distance, count, degenerate, particles, rattlers;
+    std::vector<double> strain, mean, std_dev, min, max, branch, half_width;
+    std::vector<std::int64_t> distance, count, degenerate, particles, rattlers, multiple_images;
+    std::vector<std::uint8_t> cell_limited;
     for (std::size_t k = 1; k <= d; ++k) distance.push_back(static_cast<std::int64_t>(k));
     for (const auto& r : result.chi) {
       names.push_back(r.pair.a.name);
       strain.push_back(r.pair.a.strain);
       particles.push_back(static_cast<std::int64_t>(r.particles));
       rattlers.push_back(static_cast<std::int64_t>(r.rattlers));
+      branch.push_back(r.mean_branch_length);
+      half_width.push_back(r.half_cell_width);
       for (std::size_t k = 1; k <= d; ++k) {
         const auto it = std::find_if(r.chi.begin(), r.chi.end(),
                                      [&](const analysis::ChiAtDistance& c) { return c.distance == static_cast<int>(k); });
         const analysis::RunningStats stats = it != r.chi.end() ? it->chi : analysis::RunningStats{};
         count.push_back(static_cast<std::int64_t>(stats.count()));
         degenerate.push_back(it != r.chi.end() ? static_cast<std::int64_t>(it->degenerate) : 0);
+        multiple_images.push_back(it != r.chi.end() ? static_cast<std::int64_t>(it->multiple_images) : 0);
+        cell_limited.push_back(
+            analysis::cell_limits_distance(static_cast<int>(k), r.mean_branch_length, r.half_cell_width) ? 1 : 0);
         mean.push_back(stats.mean());
         std_dev.push_back(stats.standard_deviation());
         min.push_back(stats.min());
@@ -178,12 +195,18 @@ void write_graph_file(const std::filesystem::path& path, const GraphResult& resu
     chi.write("standard_deviation", std_dev, {g, d}, "1");
     chi.write("min", min, {g, d}, "1");
     chi.write("max", max, {g, d}, "1");
+    write_reals(chi, "mean_branch_length", branch, "m");
+    write_reals(chi, "half_cell_width", half_width, "m");
+    chi.write("multiple_images", multiple_images, {g, d}, "");
+    chi.write("cell_limited", cell_limited, {g, d}, "");
 
     const io::Group fc = root.create_group("force_chains");
     fc.set_attribute("computed", static_cast<std::int64_t>(result.chains_done));
     fc.set_attribute("reference", result.chains_done ? result.reference.name : std::string());
+    // s = -eps11, compression positive, as /strong@reference_strain of journal.h5 and the
+    // chain_reference_strain parameter (the snapshot's own eps11 is /snapshots/*@strain).
     fc.set_attribute("reference_strain",
-                     result.chains_done ? result.reference.strain : std::numeric_limits<double>::quiet_NaN());
+                     result.chains_done ? 0.0 - result.reference.strain : std::numeric_limits<double>::quiet_NaN());
     fc.set_attribute("hop_distance", static_cast<std::int64_t>(options.chains.hop_distance));
     fc.set_attribute("top_fraction", options.chains.top_fraction);
     fc.set_attribute("hop_count", std::string(options.chains.hop_count == analysis::ChainHopCount::hop_distance

@@ -878,6 +878,7 @@ class Builder {
     const auto mean_chi = chi.read<double>("mean");
     const auto count = chi.read<std::int64_t>("count");
     const auto particles = chi.read<std::int64_t>("particles");
+    const auto cell_limited = chi.read<std::uint8_t>("cell_limited");
     const std::size_t d = distance.size(), g = strain.size();
     if (g == 0 || d == 0) {
       s.blocks.emplace_back(NotAvailable{"Fig. 9", graph->name() + " has no χ statistics (/chi is empty: no snapshot pairs)"});
@@ -895,9 +896,25 @@ class Builder {
             {false, false, false, false, false, false, true, true},
             ""};
     const auto c1 = column_of(1), c8 = column_of(8);
+    // A value at a distance the cell is too small for (graph.yaml: cell_limited) is marked.
+    auto std_at = [&](std::size_t r, std::optional<std::size_t> c) -> std::string {
+      if (!c) return "—";
+      const std::size_t at = r * d + *c;
+      return format_number(std_chi[at], 3) + (at < cell_limited.size() && cell_limited[at] ? " (cell-limited)" : "");
+    };
+    std::string limited_note;
+    for (std::size_t r = 0; r < g; ++r)
+      for (std::size_t k = 0; k < d; ++k)
+        if (r * d + k < cell_limited.size() && cell_limited[r * d + k]) {
+          limited_note = " At distances marked cell-limited (first: " + std::to_string(distance[k]) + " hops at " +
+                         snapshot[r] + ") hops × mean branch length exceed half the cell width, so shortest paths can "
+                         "reach other periodic images of Q and χ depends on the image convention (" + graph->name() +
+                         " /chi/cell_limited); the paper's 6400-particle cell stops at 8 hops for this reason.";
+          r = g;
+          break;
+        }
     for (std::size_t r = 0; r < g; ++r) {
-      t.rows.push_back({snapshot[r], format_percent(-strain[r], 3), format_count(particles[r]),
-                        c1 ? format_number(std_chi[r * d + *c1], 3) : "—", c8 ? format_number(std_chi[r * d + *c8], 3) : "—",
+      t.rows.push_back({snapshot[r], format_percent(-strain[r], 3), format_count(particles[r]), std_at(r, c1), std_at(r, c8),
                         c1 ? format_number(mean_chi[r * d + *c1], 3) : "—",
                         r == 0 ? "at 1: " + paper_text("fig9.std_chi_d1.spheres") + "; at 8: " + paper_text("fig9.std_chi_d8.spheres")
                                : "—",
@@ -906,7 +923,7 @@ class Builder {
                                : "—"});
     }
     t.note = "The paper's Fig. 9 shows the start of loading and −ε11 = " + format_percent(pv("fig9.later_strain").value, 2) +
-             "; its mean χ is close to 1 at all distances.";
+             "; its mean χ is close to 1 at all distances." + limited_note;
     s.blocks.emplace_back(std::move(t));
     FigureSpec f{"fig9_chi_by_distance", "Fig. 9 counterpart: std(χ) by hop distance", "hop distance A_PQ",
                  "standard deviation of χ", "hop_distance", "std_chi", false, false, {}};
@@ -945,7 +962,7 @@ class Builder {
     const auto shared = fc.read<std::int64_t>("shared_chains");
     const auto union_size = fc.read<std::int64_t>("union_size");
     Table t{"Dominant chains at " + fc.string_attribute("reference") + " (−ε11 = " +
-                format_percent(-fc.real_attribute("reference_strain"), 3) + "): pairs at " +
+                format_percent(fc.real_attribute("reference_strain"), 3) + "): pairs at " +
                 std::to_string(fc.integer_attribute("hop_distance")) + " hops, top " +
                 format_percent(fc.real_attribute("top_fraction"), 3) + " by harmonic-mean force (" +
                 format_count(static_cast<long long>(fc.dataset_shape("reference_p")[0])) + " chains)",

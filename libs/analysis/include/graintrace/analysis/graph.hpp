@@ -94,16 +94,35 @@ struct ChiAtDistance {
   int distance = 0;                  ///< A_PQ, hops
   RunningStats chi;                  ///< χ^PQ over all pairs P < Q at that distance
   std::size_t degenerate = 0;        ///< pairs skipped because |du_ideal^PQ| = 0
+  std::size_t multiple_images = 0;   ///< pairs whose shortest paths reach more than one periodic image of Q
 };
 
 /// Eq. 10 for all pairs P < Q at distances 1..max_distance. `fluctuations` are particle
 /// displacement increments about the affine field (du − E·x), m; `strain_increment` is
 /// E = L dt. du_centers^PQ = du'_Q − du'_P + E·l^PQ and du_ideal^PQ = E·l^PQ with l^PQ
-/// the sum of branch vectors along a shortest path (correct through periodic images).
+/// the sum of branch vectors along a shortest path (correct through periodic images). In a
+/// periodic cell the shortest paths (A_PQ hops) from P may reach different images of Q;
+/// l^PQ is then the shortest of those branch sums (the image both A_PQ hops and nearest in
+/// space away; ties: smaller x, then y, then z), and the pair counts in `multiple_images`.
+/// Branch sums closer than 1e-6 × the mean branch length are the same image.
 [[nodiscard]] std::vector<ChiAtDistance> chi_by_distance(const ContactGraph& graph,
                                                          std::span<const Eigen::Vector3d> fluctuations,
                                                          const Eigen::Matrix3d& strain_increment,
                                                          int max_distance = 8);
+
+/// Mean length of the branch vectors of the graph's pairs (edges), m; 0 without edges.
+[[nodiscard]] double mean_branch_length(const ContactGraph& graph);
+
+/// Half the smallest distance between opposite faces of the periodic cell whose lattice
+/// vectors are the columns of `lattice`, m: how far a path can reach before it can meet
+/// another image of its own start.
+[[nodiscard]] double half_cell_width(const Eigen::Matrix3d& lattice);
+
+/// Whether hop distance `distance` is too long for the cell: distance × mean branch length
+/// exceeds half the cell width, so shortest paths may wrap round to another image of Q and
+/// l^PQ (hence χ) depends on the image convention (the paper: "greater distances would extend
+/// beyond the periodic boundaries").
+[[nodiscard]] bool cell_limits_distance(int distance, double mean_branch, double half_width);
 
 /// Fluctuations du − E·x from total displacements and positions (non-periodic helper).
 [[nodiscard]] std::vector<Eigen::Vector3d> displacement_fluctuations(

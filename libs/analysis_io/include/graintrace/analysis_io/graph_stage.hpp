@@ -34,6 +34,8 @@ struct ChiResult {
   std::vector<analysis::ChiAtDistance> chi;    ///< distances 1..max_distance
   std::size_t particles = 0;                   ///< particles in the load-bearing network
   std::size_t rattlers = 0;                    ///< particles removed as rattlers
+  double mean_branch_length = 0.0;             ///< over the network's pairs at a, m
+  double half_cell_width = 0.0;                ///< half the smallest face-to-face width of the cell at a, m
 };
 
 /// Persistence of the reference's chains at one later snapshot.
