@@ -4,6 +4,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <graintrace_test/scratch.hpp>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,14 +19,8 @@ struct ProgramResult {
   std::string err;
 };
 
-inline const std::filesystem::path& scratch_dir() {
-  static const std::filesystem::path dir = [] {
-    const auto d = std::filesystem::temp_directory_path() / ("gt_analysis_io_test_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
+/// This test's own scratch folder (tests/support/graintrace_test/scratch.hpp).
+inline const std::filesystem::path& scratch_dir() { return graintrace::test::scratch_dir(); }
 
 inline std::filesystem::path scratch(const std::string& name) { return scratch_dir() / name; }
 

@@ -1,6 +1,7 @@
 // Bad input to gt-pack and gt-inspect: each case gives a one-line error naming the file and
 // the key or dataset, exit code 2, and the output that was there before is left untouched.
 #include <gtest/gtest.h>
+#include <graintrace_test/scratch.hpp>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -19,14 +20,7 @@ struct Result {
   std::string err;
 };
 
-const fs::path& work_dir() {
-  static const fs::path dir = [] {
-    const auto d = fs::temp_directory_path() / ("gt_apps_test_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
+const fs::path& work_dir() { return graintrace::test::scratch_dir(); }
 
 Result run(const std::string& args) {
   const auto err = work_dir() / "stderr.txt";

@@ -1,5 +1,6 @@
 // HDF5 layer: packing and state round trips, extendible tables, atomic outputs.
 #include <gtest/gtest.h>
+#include <graintrace_test/scratch.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -14,11 +15,7 @@
 using namespace graintrace;
 
 namespace {
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "gt_io_test";
-  std::filesystem::create_directories(dir);
-  return dir / name;
-}
+using graintrace::test::scratch;
 
 io::ParticleData sample_particles() {
   io::ParticleData p;

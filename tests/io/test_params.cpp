@@ -1,5 +1,6 @@
 // Parameter resolution (strict keys and types, canonical output) and SHA-256 known answers.
 #include <gtest/gtest.h>
+#include <graintrace_test/scratch.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -68,8 +69,7 @@ TEST(Params, NonFiniteNumbersAreRejected) {
 }
 
 TEST(Params, MalformedAndBinaryFiles) {
-  const auto dir = std::filesystem::temp_directory_path() / "gt_params_test";
-  std::filesystem::create_directories(dir);
+  const auto& dir = graintrace::test::scratch_dir();
   const auto bad = (dir / "bad.yaml").string();
   { std::ofstream(bad) << "count: [1, 2\n"; }
   EXPECT_NE(message_of([&] { (void)Params::resolve_file(table(), bad); }).find("bad.yaml:"), std::string::npos);

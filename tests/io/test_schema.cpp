@@ -1,5 +1,6 @@
 // Schema checks: each mismatch gives one error naming file, dataset or attribute, found and expected.
 #include <gtest/gtest.h>
+#include <graintrace_test/scratch.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -14,11 +15,7 @@
 using namespace graintrace;
 
 namespace {
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "gt_schema_test";
-  std::filesystem::create_directories(dir);
-  return dir / name;
-}
+using graintrace::test::scratch;
 
 // Writes a packing, letting `tamper` change the root before provenance is added.
 std::string write_packing(const std::string& name, const std::function<void(const io::Group&, io::ParticleData&)>& tamper,

@@ -1,5 +1,6 @@
 // CSV and LAMMPS data imports; the LAMMPS export reads back to the same packing.
 #include <gtest/gtest.h>
+#include <graintrace_test/scratch.hpp>
 
 #include <filesystem>
 #include <cmath>
@@ -14,8 +15,7 @@ using namespace graintrace;
 
 namespace {
 std::filesystem::path scratch(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "gt_import_test";
-  std::filesystem::create_directories(dir);
+  const auto& dir = graintrace::test::scratch_dir();
   std::ofstream(dir / name) << text;
   return dir / name;
 }

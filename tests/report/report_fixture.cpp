@@ -1,6 +1,7 @@
 #include "report_fixture.hpp"
 
 #include <gtest/gtest.h>
+#include <graintrace_test/scratch.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,28 +16,8 @@
 
 namespace graintrace::report_test {
 
-const std::filesystem::path& scratch_dir() {
-  static const std::filesystem::path dir = [] {
-    const auto d = std::filesystem::temp_directory_path() / ("gt_report_test_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
+const std::filesystem::path& scratch_dir() { return graintrace::test::scratch_dir(); }
 
-namespace {
-// Removes the scratch folder after the run unless a test failed or GT_KEEP_SCRATCH is set.
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    const auto* unit = ::testing::UnitTest::GetInstance();
-    if (unit->failed_test_count() > 0 || std::getenv("GT_KEEP_SCRATCH") != nullptr) return;
-    std::error_code ec;
-    std::filesystem::remove_all(scratch_dir(), ec);
-  }
-};
-[[maybe_unused]] ::testing::Environment* const k_cleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
-}  // namespace
 
 ProgramResult run_program(const std::string& args) {
   const auto err = scratch_dir() / "stderr.txt";

@@ -208,9 +208,10 @@ std::vector<std::string> hidden_files(const std::filesystem::path& folder) {
   return out;
 }
 
+// Every test writes its own inputs into its own scratch folder.
 class GtReport : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
+  void SetUp() override {
     write_triax_input("triax.h5");
     write_journal_input("journal.h5");
     write_kinematics_input("kinematics.h5");

@@ -2,6 +2,7 @@
 // build's bin/ in it (exit code and stderr), and a compacted 150-sphere state made once.
 #pragma once
 #include <gtest/gtest.h>
+#include <graintrace_test/scratch.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,14 +16,8 @@ namespace stage_tests {
 
 namespace fs = std::filesystem;
 
-inline const fs::path& work_dir() {
-  static const fs::path dir = [] {
-    const auto d = fs::temp_directory_path() / ("gt_stages_test_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
+/// This test's own scratch folder (tests/support/graintrace_test/scratch.hpp).
+inline const fs::path& work_dir() { return graintrace::test::scratch_dir(); }
 
 struct Result {
   int exit_code;
@@ -41,13 +36,15 @@ inline Result run(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
 }
 
-/// A compacted 150-sphere state in work_dir(), made once per process.
+/// A compacted 150-sphere state (absolute path) in the process cache folder, made once per process.
 inline const std::string& compacted() {
   static const std::string name = [] {
-    EXPECT_EQ(run("gt-pack --set count=150 --set solid_fraction=0.45 -o p150.h5").exit_code, 0);
-    const Result r = run("gt-compact -i p150.h5 -o c150.h5 --threads 1");
+    const auto cache = graintrace::test::process_scratch_dir();
+    const std::string packing = (cache / "p150.h5").string(), state = (cache / "c150.h5").string();
+    EXPECT_EQ(run("gt-pack --set count=150 --set solid_fraction=0.45 -o " + packing).exit_code, 0);
+    const Result r = run("gt-compact -i " + packing + " -o " + state + " --threads 1");
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    return std::string("c150.h5");
+    return state;
   }();
   return name;
 }

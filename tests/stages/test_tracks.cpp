@@ -34,9 +34,10 @@ const std::string k_track_args = " --threads 1 --set final_strain=0.004 --set 's
 // The uninterrupted tracked run, made once.
 const std::string& tracked() {
   static const std::string name = [] {
-    const Result r = run("gt-triax -i " + compacted() + k_track_args + " -o tracked.h5 --set checkpoint_minutes=0");
+    const std::string path = (graintrace::test::process_scratch_dir() / "tracked.h5").string();
+    const Result r = run("gt-triax -i " + compacted() + k_track_args + " -o " + path + " --set checkpoint_minutes=0");
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    return std::string("tracked.h5");
+    return path;
   }();
   return name;
 }
