@@ -9,7 +9,10 @@ description: >
   recorded so far, in the layout of its output (for gt-triax: /records/series,
   /records/journal, /records/snapshots as in triax.yaml). The stage resumes only from a
   checkpoint whose `resume_key` (SHA-256 of program version, resolved parameters and input
-  hashes) matches the run asked for; /stage attributes hold its own counters.
+  hashes) matches the run asked for; /stage attributes hold its own counters, and
+  `image_sha256` (when present) the SHA-256 of the kernel entries (name, then bytes), checked
+  at resume so a damaged checkpoint is named as such. Kernel entries are raw state and may hold
+  infinities (unset bounds), so they are exempt from the no-NaN rule.
 dimensions: {}
 groups:
   /kernel/real: {}
@@ -20,4 +23,11 @@ groups:
       resume_key: {type: string}
       step: {type: int64}
       next_snapshot: {type: int64}
-datasets: {}
+datasets:
+  /kernel/real/*:
+    dtype: float64
+    shape: [n*]
+    unit: ""
+    required: false
+    nonfinite: true
+    description: one kernel entry (documented in libs/dem/src/checkpoint.cpp)

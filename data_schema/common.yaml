@@ -11,7 +11,9 @@ description: >
   /provenance/inputs/<k>, the path and SHA-256 of each input file. /provenance/run holds what
   varies from run to run (command line, host, start and finish time, wall seconds), kept apart
   so comparisons of results can skip it. Every dataset has a `unit` attribute (SI; "1" for
-  dimensionless numbers, "" for identifiers and flags).
+  dimensionless numbers, "" for identifiers and flags). No float dataset holds NaN or
+  infinity unless its rule says `nonfinite: true` (a statistic of an empty set, raw kernel
+  state): writers refuse such a file (exit 3) and readers reject it (exit 2).
 dimensions: {}
 groups:
   /:

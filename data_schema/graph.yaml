@@ -43,17 +43,17 @@ datasets:
   /chi/rattlers: {dtype: int64, shape: [G], unit: ""}
   /chi/count: {dtype: int64, shape: [G, D], unit: ""}
   /chi/degenerate: {dtype: int64, shape: [G, D], unit: ""}
-  /chi/mean: {dtype: float64, shape: [G, D], unit: "1"}
-  /chi/standard_deviation: {dtype: float64, shape: [G, D], unit: "1"}
-  /chi/min: {dtype: float64, shape: [G, D], unit: "1"}
-  /chi/max: {dtype: float64, shape: [G, D], unit: "1"}
+  /chi/mean: {dtype: float64, shape: [G, D], unit: "1", nonfinite: true}
+  /chi/standard_deviation: {dtype: float64, shape: [G, D], unit: "1", nonfinite: true}
+  /chi/min: {dtype: float64, shape: [G, D], unit: "1", nonfinite: true}
+  /chi/max: {dtype: float64, shape: [G, D], unit: "1", nonfinite: true}
   /force_chains/reference_p: {dtype: int64, shape: [C], unit: "", description: "particle id P"}
   /force_chains/reference_q: {dtype: int64, shape: [C], unit: "", description: "particle id Q"}
   /force_chains/reference_intensity: {dtype: float64, shape: [C], unit: N, description: "A_PQ / F_PQ, descending"}
   /force_chains/snapshot: {dtype: string, shape: [L], unit: ""}
   /force_chains/strain: {dtype: float64, shape: [L], unit: "1", description: "eps11 of the later snapshot"}
   /force_chains/elapsed_strain: {dtype: float64, shape: [L], unit: "1", description: "s_later - s_reference"}
-  /force_chains/rho: {dtype: float64, shape: [L], unit: "1"}
+  /force_chains/rho: {dtype: float64, shape: [L], unit: "1", nonfinite: true}
   /force_chains/reference_chains: {dtype: int64, shape: [L], unit: ""}
   /force_chains/later_chains: {dtype: int64, shape: [L], unit: ""}
   /force_chains/shared_chains: {dtype: int64, shape: [L], unit: ""}

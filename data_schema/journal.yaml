@@ -68,27 +68,27 @@ groups:
 datasets:
   /longevity_edges: {dtype: float64, shape: [B1], unit: "1", description: "logarithmic bin edges, elapsed |d eps11|"}
   /contacts/initial/histogram_counts: {dtype: float64, shape: [B], unit: "1"}
-  /contacts/initial/histogram_density: {dtype: float64, shape: [B], unit: "1"}
+  /contacts/initial/histogram_density: {dtype: float64, shape: [B], unit: "1", nonfinite: true}
   /contacts/subsequent/histogram_counts: {dtype: float64, shape: [B], unit: "1"}
-  /contacts/subsequent/histogram_density: {dtype: float64, shape: [B], unit: "1"}
+  /contacts/subsequent/histogram_density: {dtype: float64, shape: [B], unit: "1", nonfinite: true}
   /neighbours/initial/histogram_counts: {dtype: float64, shape: [B], unit: "1"}
-  /neighbours/initial/histogram_density: {dtype: float64, shape: [B], unit: "1"}
+  /neighbours/initial/histogram_density: {dtype: float64, shape: [B], unit: "1", nonfinite: true}
   /neighbours/subsequent/histogram_counts: {dtype: float64, shape: [B], unit: "1"}
-  /neighbours/subsequent/histogram_density: {dtype: float64, shape: [B], unit: "1"}
+  /neighbours/subsequent/histogram_density: {dtype: float64, shape: [B], unit: "1", nonfinite: true}
   /contacts/rates/strain_begin: {dtype: float64, shape: [R], unit: "1", description: "s = -eps11"}
   /contacts/rates/strain_end: {dtype: float64, shape: [R], unit: "1", description: "s = -eps11, clipped to the loading"}
   /contacts/rates/created: {dtype: int64, shape: [R], unit: ""}
   /contacts/rates/separated: {dtype: int64, shape: [R], unit: ""}
-  /contacts/rates/mean_count: {dtype: float64, shape: [R], unit: "1"}
-  /contacts/rates/creation_rate: {dtype: float64, shape: [R], unit: "1", description: "per unit strain"}
-  /contacts/rates/separation_rate: {dtype: float64, shape: [R], unit: "1", description: "per unit strain"}
+  /contacts/rates/mean_count: {dtype: float64, shape: [R], unit: "1", nonfinite: true}
+  /contacts/rates/creation_rate: {dtype: float64, shape: [R], unit: "1", description: "per unit strain", nonfinite: true}
+  /contacts/rates/separation_rate: {dtype: float64, shape: [R], unit: "1", description: "per unit strain", nonfinite: true}
   /neighbours/rates/strain_begin: {dtype: float64, shape: [R], unit: "1"}
   /neighbours/rates/strain_end: {dtype: float64, shape: [R], unit: "1"}
   /neighbours/rates/created: {dtype: int64, shape: [R], unit: ""}
   /neighbours/rates/separated: {dtype: int64, shape: [R], unit: ""}
-  /neighbours/rates/mean_count: {dtype: float64, shape: [R], unit: "1"}
-  /neighbours/rates/creation_rate: {dtype: float64, shape: [R], unit: "1"}
-  /neighbours/rates/separation_rate: {dtype: float64, shape: [R], unit: "1"}
+  /neighbours/rates/mean_count: {dtype: float64, shape: [R], unit: "1", nonfinite: true}
+  /neighbours/rates/creation_rate: {dtype: float64, shape: [R], unit: "1", nonfinite: true}
+  /neighbours/rates/separation_rate: {dtype: float64, shape: [R], unit: "1", nonfinite: true}
   /strong/elapsed: {dtype: float64, shape: [S], unit: "1", description: "elapsed d eps11 after the reference"}
   /strong/persisted: {dtype: int64, shape: [S], unit: ""}
-  /strong/fraction: {dtype: float64, shape: [S], unit: "1"}
+  /strong/fraction: {dtype: float64, shape: [S], unit: "1", nonfinite: true}

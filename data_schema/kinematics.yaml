@@ -86,30 +86,30 @@ datasets:
   /pairs/accepted: {dtype: int64, shape: [K], unit: "", description: "contacts in the statistics"}
   /pairs/outside_zone: {dtype: int64, shape: [K], unit: ""}
   /pairs/degenerate: {dtype: int64, shape: [K], unit: "", description: "no xi frame (du_ideal,t = 0)"}
-  /pairs/mean: {dtype: float64, shape: [K, M, 2], unit: "1"}
-  /pairs/standard_deviation: {dtype: float64, shape: [K, M, 2], unit: "1"}
-  /pairs/vector_standard_deviation: {dtype: float64, shape: [K, M], unit: "1"}
+  /pairs/mean: {dtype: float64, shape: [K, M, 2], unit: "1", nonfinite: true}
+  /pairs/standard_deviation: {dtype: float64, shape: [K, M, 2], unit: "1", nonfinite: true}
+  /pairs/vector_standard_deviation: {dtype: float64, shape: [K, M], unit: "1", nonfinite: true}
   /pairs/xi1_counts: {dtype: float64, shape: [K, M, H], unit: "1"}
-  /pairs/xi1_density: {dtype: float64, shape: [K, M, H], unit: "1"}
+  /pairs/xi1_density: {dtype: float64, shape: [K, M, H], unit: "1", nonfinite: true}
   /scatter/pair: {dtype: int64, shape: [N], unit: "", description: "row in /pairs"}
   /scatter/xi: {dtype: float64, shape: [N, 2], unit: "1"}
-  /small_strains/mean: {dtype: float64, shape: [M, 2], unit: "1"}
-  /small_strains/standard_deviation: {dtype: float64, shape: [M, 2], unit: "1"}
-  /small_strains/vector_standard_deviation: {dtype: float64, shape: [M], unit: "1"}
+  /small_strains/mean: {dtype: float64, shape: [M, 2], unit: "1", nonfinite: true}
+  /small_strains/standard_deviation: {dtype: float64, shape: [M, 2], unit: "1", nonfinite: true}
+  /small_strains/vector_standard_deviation: {dtype: float64, shape: [M], unit: "1", nonfinite: true}
   /small_strains/xi1_counts: {dtype: float64, shape: [M, H], unit: "1"}
-  /small_strains/xi1_density: {dtype: float64, shape: [M, H], unit: "1"}
-  /large_strains/mean: {dtype: float64, shape: [M, 2], unit: "1"}
-  /large_strains/standard_deviation: {dtype: float64, shape: [M, 2], unit: "1"}
-  /large_strains/vector_standard_deviation: {dtype: float64, shape: [M], unit: "1"}
+  /small_strains/xi1_density: {dtype: float64, shape: [M, H], unit: "1", nonfinite: true}
+  /large_strains/mean: {dtype: float64, shape: [M, 2], unit: "1", nonfinite: true}
+  /large_strains/standard_deviation: {dtype: float64, shape: [M, 2], unit: "1", nonfinite: true}
+  /large_strains/vector_standard_deviation: {dtype: float64, shape: [M], unit: "1", nonfinite: true}
   /large_strains/xi1_counts: {dtype: float64, shape: [M, H], unit: "1"}
-  /large_strains/xi1_density: {dtype: float64, shape: [M, H], unit: "1"}
+  /large_strains/xi1_density: {dtype: float64, shape: [M, H], unit: "1", nonfinite: true}
   /tracks/*/strain: {dtype: float64, shape: [S*], unit: "1", required: false, description: "-eps11"}
   /tracks/*/elapsed_strain: {dtype: float64, shape: [S*], unit: "1", required: false}
   /tracks/*/direction: {dtype: float64, shape: [S*, 2, 3], unit: "1", required: false, description: "unit body-frame contact point"}
   /tracks/*/latitude: {dtype: float64, shape: [S*, 2], unit: deg, required: false}
   /tracks/*/longitude: {dtype: float64, shape: [S*, 2], unit: deg, required: false}
   /tracks/*/path_length: {dtype: float64, shape: [S*, 2], unit: m, required: false, description: "unfolded, cumulative"}
-  /tracks/*/normalized_path_length: {dtype: float64, shape: [S*, 2], unit: "1", required: false, description: "path_length / radius"}
+  /tracks/*/normalized_path_length: {dtype: float64, shape: [S*, 2], unit: "1", required: false, description: "path_length / radius", nonfinite: true}
   /tracks/*/contact_radius: {dtype: float64, shape: [S*], unit: m, required: false}
   /tracks/*/sliding: {dtype: uint8, shape: [S*], unit: "", required: false, description: "1: segment ending at the sample slips"}
   /tracks/*/du_rigid: {dtype: float64, shape: [S*, 3], unit: m, required: false, description: "Eq. 1 per segment"}

@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 using namespace graintrace;
 
@@ -27,25 +28,25 @@ int main(int argc, char** argv) {
   spec.max_inputs = 1;
   stages::declare_engine_params(spec.params, 0.6);
   spec.params.string("mode", "servo", "servo: compact to target_pressure; fixed: hold the cell and run `steps` steps")
-      .real("target_pressure", 100.0e3, "Pa", "mean stress to reach (paper: 100 kPa)")
-      .real("pressure_tolerance", 0.01, "1", "stop when |p - target| / target is below this")
-      .real("unbalanced_tolerance", 0.01, "1", "... and mean unbalanced force / mean contact force is below this")
-      .real("kinetic_tolerance", 1.0e-3, "1", "... and kinetic / elastic energy is below this (paper, loading: < 0.03)")
-      .real("relaxation_time", 2.0e-5, "s", "servo: time over which the stress error is removed")
-      .real("max_strain_rate", 100.0, "s-1", "servo: bound on |L_ii| (fast while the packing is a gas)")
-      .integer("check_interval", 2000, "", "steps between convergence checks and progress lines")
-      .integer("max_steps", 20000000, "", "give up (exit 3) after this many steps without converging");
+      .real("target_pressure", 100.0e3, "Pa", "mean stress to reach (paper: 100 kPa)", Range::positive(1e9))
+      .real("pressure_tolerance", 0.01, "1", "stop when |p - target| / target is below this", Range::positive(1))
+      .real("unbalanced_tolerance", 0.01, "1", "... and mean unbalanced force / mean contact force is below this", Range::positive())
+      .real("kinetic_tolerance", 1.0e-3, "1", "... and kinetic / elastic energy is below this (paper, loading: < 0.03)",
+            Range::positive())
+      .real("relaxation_time", 2.0e-5, "s", "servo: time over which the stress error is removed", Range::positive())
+      .real("max_strain_rate", 100.0, "s-1", "servo: bound on |L_ii| (fast while the packing is a gas)", Range::positive(1e4))
+      .integer("check_interval", 2000, "", "steps between convergence checks and progress lines",
+               Range::closed(1, std::numeric_limits<double>::infinity()))
+      .integer("max_steps", 20000000, "", "give up (exit 3) after this many steps without converging",
+               Range::closed(1, std::numeric_limits<double>::infinity()));
   return run_app(argc, argv, spec, [](AppContext& context) {
     const auto start = std::chrono::steady_clock::now();
     const Params& params = context.params;
     const std::string mode = params.string("mode");
     if (mode != "servo" && mode != "fixed") throw bad_input("key 'mode': expected servo or fixed, found '" + mode + "'");
     const double target = params.real("target_pressure");
-    if (!(target > 0)) throw bad_input("key 'target_pressure': must be positive");
     const auto check_interval = params.integer("check_interval");
     const auto max_steps = params.integer("max_steps");
-    if (check_interval <= 0) throw bad_input("key 'check_interval': must be positive");
-    if (max_steps <= 0 || params.integer("steps") < 0) throw bad_input("key 'max_steps' and 'steps': must be positive");
 
     stages::Scene scene = stages::read_scene(context.inputs.front().string());
     dem::System& system = scene.system;
@@ -56,6 +57,11 @@ int main(int argc, char** argv) {
                  system.particles.size(), system.model, simulation.time_step(),
                  simulation.time_step() / simulation.critical_time_step(), simulation.threads());
 
+    if (mode == "servo") {
+      stages::check_strain_per_step(params.real("max_strain_rate"), simulation.time_step(),
+                                    "key 'max_strain_rate' = " + format_real(params.real("max_strain_rate")));
+      stages::check_material_for_pressure(system, target, params.real("max_overlap_ratio"), "target_pressure");
+    }
     dem::IsotropicServo servo({target, params.real("relaxation_time"), params.real("max_strain_rate")});
     if (mode == "servo") {
       simulation.set_controller(&servo);
@@ -65,7 +71,7 @@ int main(int argc, char** argv) {
     const std::int64_t first_step = system.step;
     // Resume from a checkpoint of this very run; write one every checkpoint_minutes.
     stages::Checkpointer checkpoints(context.output, context.provenance, params.real("checkpoint_minutes"));
-    (void)checkpoints.resume(simulation, [](const io::Group&) {});
+    if (context.resume) (void)checkpoints.resume(simulation, [](const io::Group&) {});
     auto maybe_checkpoint = [&] {
       if (checkpoints.due()) checkpoints.write(simulation, 0, [](const io::Group&) {});
     };

@@ -17,14 +17,15 @@ int main(int argc, char** argv) {
   spec.summary = "Generate a random packing of spheres in a periodic cell, or import one (-i list.csv | -i file.data)";
   spec.min_inputs = 0;
   spec.max_inputs = 1;
-  spec.params.integer("count", 6400, "", "number of spheres (random packing)")
-      .real("solid_fraction", 0.3, "1", "solid fraction of the random packing (random placement saturates near 0.38)")
-      .real("diameter_min", 0.075e-3, "m", "smallest diameter (paper: 0.075 mm)")
-      .real("diameter_median", 0.165e-3, "m", "median diameter by mass, D50 (paper: 0.165 mm)")
-      .real("diameter_max", 0.28e-3, "m", "largest diameter (paper: 0.28 mm)")
+  spec.params.integer("count", 6400, "", "number of spheres (random packing)", Range::closed(1, 1e9))
+      .real("solid_fraction", 0.3, "1", "solid fraction of the random packing (random placement saturates near 0.38)",
+            Range::open(0, 1))
+      .real("diameter_min", 0.075e-3, "m", "smallest diameter (paper: 0.075 mm)", Range::positive())
+      .real("diameter_median", 0.165e-3, "m", "median diameter by mass, D50 (paper: 0.165 mm)", Range::positive())
+      .real("diameter_max", 0.28e-3, "m", "largest diameter (paper: 0.28 mm)", Range::positive())
       .integer("seed", 1, "", "random seed: same seed, same packing")
-      .real("density", 2650, "kg m-3", "solid density (quartz; our choice, the paper gives none)")
-      .integer("max_attempts", 1000000, "", "placement attempts per sphere before giving up")
+      .real("density", 2650, "kg m-3", "solid density (quartz; our choice, the paper gives none)", Range::positive(1e5))
+      .integer("max_attempts", 1000000, "", "placement attempts per sphere before giving up", Range::closed(1, 1e12))
       .string("input_format", "auto", "format of -i: csv, lammps, or auto (by extension: .csv is CSV)")
       .real_list("cell", {}, "m", "cell of a CSV import: 3 edge lengths or the 9 entries of H row-major");
   return run_app(argc, argv, spec, [](AppContext& context) {

@@ -22,11 +22,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 using namespace graintrace;
 
 namespace {
+
+constexpr double k_inf = std::numeric_limits<double>::infinity();
 
 /// Mass-median diameter (the paper's D50) of the particles, m.
 double mass_median_diameter(const dem::Particles& p) {
@@ -55,21 +58,26 @@ int main(int argc, char** argv) {
   spec.max_inputs = 1;
   stages::declare_engine_params(spec.params, 0.6);
   spec.params.string("mode", "triaxial", "triaxial: constant-p compression; fixed: hold the cell for `steps` steps")
-      .real("target_pressure", 100.0e3, "Pa", "mean stress held (paper: 100 kPa)")
+      .real("target_pressure", 100.0e3, "Pa", "mean stress held (paper: 100 kPa)", Range::positive(1e9))
       .real("inertial_number", 3.0e-4, "1",
-            "target I = gamma_dot sqrt(m/(p d)) with d = D50, gamma_dot taken as 1.5 |eps_dot_11| (paper: < 3e-4)")
-      .real("axial_strain_rate", 0.0, "s-1", "|L11| given directly (0: from inertial_number)")
-      .real("final_strain", 0.46, "1", "stop at this -eps11 (paper: about 0.46)")
-      .real("relaxation_time", 2.0e-6, "s", "servo: time over which the p error is removed")
-      .real("max_lateral_rate", 100.0, "s-1", "servo: bound on the feedback part of L22 = L33")
-      .integer("series_interval", 1000, "", "steps between diagnostics rows")
-      .integer("strong_check_interval", 100, "", "steps between checks for strong/weak crossings (1: every step)")
+            "target I = gamma_dot sqrt(m/(p d)) with d = D50, gamma_dot taken as 1.5 |eps_dot_11| (paper: < 3e-4)",
+            Range::positive(1))
+      .real("axial_strain_rate", 0.0, "s-1", "|L11| given directly (0: from inertial_number)", Range::non_negative(1e3))
+      .real("final_strain", 0.46, "1", "stop at this -eps11 (paper: about 0.46)", Range::open(0, 1))
+      .real("relaxation_time", 2.0e-6, "s", "servo: time over which the p error is removed", Range::positive())
+      .real("max_lateral_rate", 100.0, "s-1", "servo: bound on the feedback part of L22 = L33", Range::positive())
+      .integer("series_interval", 1000, "", "steps between diagnostics rows", Range::closed(1, k_inf))
+      .integer("strong_check_interval", 100, "", "steps between checks for strong/weak crossings (1: every step)",
+               Range::closed(1, k_inf))
       .real_list("snapshot_strains", {0.0, 0.0001, 0.001, 0.01, 0.02, 0.04, 0.06, 0.1, 0.2, 0.3, 0.4}, "1",
-                 "-eps11 at which snapshot pairs are taken")
-      .real("snapshot_increment", 1.0e-5, "1", "-eps11 between the two snapshots of a pair")
-      .real_list("track_window", {0.01, 0.011}, "1", "-eps11 [begin, end]: contacts created in it are tracked")
-      .integer("track_count", 20, "", "contact tracks kept: the longest-lived of those created in the window (0: off)")
-      .integer("track_interval", 100, "", "steps between contact track samples");
+                 "-eps11 at which snapshot pairs are taken", Range::non_negative(1))
+      .real("snapshot_increment", 1.0e-5, "1", "-eps11 between the two snapshots of a pair", Range::positive(1))
+      .real_list("track_window", {0.01, 0.011}, "1", "-eps11 [begin, end]: contacts created in it are tracked", Range::non_negative(1))
+      .integer("track_count", 20, "", "contact tracks kept: the longest-lived of those created in the window (0: off)",
+               Range::non_negative())
+      .integer("track_interval", 100, "", "steps between contact track samples", Range::closed(1, k_inf))
+      .integer("max_steps", 100000000, "", "refuse (exit 2) a loading estimated to need more steps than this",
+               Range::closed(1, k_inf));
   return run_app(argc, argv, spec, [](AppContext& context) {
     const auto start = std::chrono::steady_clock::now();
     const Params& params = context.params;
@@ -79,14 +87,9 @@ int main(int argc, char** argv) {
     const double final_strain = params.real("final_strain");
     const auto series_interval = params.integer("series_interval");
     const double increment = params.real("snapshot_increment");
-    if (!(target > 0)) throw bad_input("key 'target_pressure': must be positive");
-    if (!(final_strain > 0 && final_strain < 1)) throw bad_input("key 'final_strain': must lie in (0, 1)");
-    if (series_interval <= 0) throw bad_input("key 'series_interval': must be positive");
-    if (!(increment > 0)) throw bad_input("key 'snapshot_increment': must be positive");
+    // Single-key ranges are declared with the parameters (checked in --check and by the driver).
     std::vector<double> snapshot_strains = params.real_list("snapshot_strains");
     std::sort(snapshot_strains.begin(), snapshot_strains.end());
-    for (double s : snapshot_strains)
-      if (!(s >= 0)) throw bad_input("key 'snapshot_strains': strains must not be negative");
 
     stages::Scene scene = stages::read_scene(context.inputs.front().string());
     if (scene.kind == "graintrace.packing")
@@ -102,8 +105,17 @@ int main(int argc, char** argv) {
     const double d50 = mass_median_diameter(system.particles);
     const double m50 = system.contact_params.material.density * std::numbers::pi * d50 * d50 * d50 / 6;
     double rate = params.real("axial_strain_rate");
-    if (rate == 0) rate = params.real("inertial_number") / std::sqrt(m50 / (target * d50)) / 1.5;
-    if (!(rate > 0)) throw bad_input("key 'axial_strain_rate': must be positive (or 0 to use inertial_number)");
+    std::string rate_source = "key 'axial_strain_rate' = " + format_real(rate);
+    if (rate == 0) {
+      rate = params.real("inertial_number") / std::sqrt(m50 / (target * d50)) / 1.5;
+      rate_source = fmt::format("key 'inertial_number' = {} (at target_pressure {:.4g} Pa, D50 {:.4g} m)",
+                                format_real(params.real("inertial_number")), target, d50);
+    }
+    if (!(rate > 0)) throw bad_input(rate_source + " gives no axial rate (" + format_real(rate) + " s-1)");
+    if (mode == "triaxial") {
+      stages::check_strain_per_step(rate, simulation.time_step(), rate_source);
+      stages::check_material_for_pressure(system, target, params.real("max_overlap_ratio"), "target_pressure");
+    }
     dem::TriaxialServo servo({-rate, target, params.real("relaxation_time"), params.real("max_lateral_rate"), true});
     if (mode == "triaxial") simulation.set_controller(&servo);
     else system.cell.set_velocity_gradient(geom::Mat3::Zero());
@@ -118,6 +130,11 @@ int main(int argc, char** argv) {
                           params.integer("track_interval"));
     simulation.set_observer(&journal);
     const double expected_steps = final_strain / rate / simulation.time_step();
+    if (mode == "triaxial")
+      stages::check_step_budget(expected_steps,
+                                params.integer("max_steps"),
+                                fmt::format("the loading to -eps11 = {} at {:.4g} s-1 with time step {:.4g} s", final_strain,
+                                            rate, simulation.time_step()));
     spdlog::info("{} particles, D50 {:.4g} m, axial rate {:.4g} s-1, dt {:.4g} s: about {:.3g} steps to -eps11 = {}",
                  system.particles.size(), d50, rate, simulation.time_step(), expected_steps, final_strain);
 
@@ -138,7 +155,7 @@ int main(int argc, char** argv) {
     // Resume from a checkpoint of this very run (same program, parameters and inputs).
     stages::Checkpointer checkpoints(context.output, context.provenance, params.real("checkpoint_minutes"));
     const std::int64_t first_step = system.step;
-    if (const auto next = checkpoints.resume(simulation, [&](const io::Group& records) {
+    if (const auto next = !context.resume ? std::nullopt : checkpoints.resume(simulation, [&](const io::Group& records) {
           series.read(records);
           journal.read(records);
           snapshots.read(records);

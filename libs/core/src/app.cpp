@@ -32,6 +32,32 @@ void print_error(const std::string& program, const std::string& message) {
     std::cerr << program << " error: " << message << "\n";
 }
 
+// Inputs must be regular files; an output must not be an input (same path, a symbolic or a
+// hard link: same inode) nor an existing non-regular file (a device, a folder).
+void check_paths(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& output) {
+  namespace fs = std::filesystem;
+  for (const auto& input : inputs) {
+    std::error_code ec;
+    const auto status = fs::status(input, ec);
+    if (status.type() == fs::file_type::not_found) throw bad_input(input.string() + ": input file does not exist");
+    if (status.type() == fs::file_type::directory) throw bad_input(input.string() + ": input is a folder, expected a file");
+    if (status.type() != fs::file_type::regular)
+      throw bad_input(input.string() + ": input is not a regular file (a device, pipe or socket)");
+  }
+  if (output.empty()) return;
+  std::error_code ec;
+  const auto status = fs::status(output, ec);
+  if (status.type() == fs::file_type::not_found) return;
+  if (status.type() != fs::file_type::regular)
+    throw bad_input(output.string() + ": output exists and is not a regular file (" +
+                    (status.type() == fs::file_type::directory ? "a folder" : "a device, pipe or socket") +
+                    "); refusing to replace it");
+  for (const auto& input : inputs)
+    if (fs::equivalent(input, output, ec))
+      throw bad_input(output.string() + ": output is the input " + input.string() +
+                      " (same file); refusing to overwrite an input");
+}
+
 }  // namespace
 
 std::string utc_now() {
@@ -49,7 +75,7 @@ int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void
   std::string output, params_file, log_level = "info", log_file, fingerprint;
   std::vector<std::string> overrides;
   int threads = 0;
-  bool describe = false, check = false;
+  bool describe = false, check = false, no_resume = false;
   cli.set_version_flag("--version", std::string(spec.name) + " " + version());
   if (spec.max_inputs > 0) cli.add_option("-i,--input,inputs", inputs, "input file(s), with -i or positional");
   if (spec.needs_output) cli.add_option("-o,--output", output, "output file (written atomically)");
@@ -61,6 +87,7 @@ int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void
   cli.add_option("--fingerprint", fingerprint, "driver fingerprint to record in the output");
   cli.add_flag("--describe-params", describe, "print the declared parameters as YAML and exit");
   cli.add_flag("--check", check, "validate parameters and inputs, then exit");
+  cli.add_flag("--no-resume", no_resume, "start afresh: ignore (and later replace) a checkpoint of an earlier run");
   if (spec.extra_options) spec.extra_options(cli);
   std::string params_help = "\nParameters (--params FILE or --set key=value):\n";
   for (const auto& p : spec.params.specs())
@@ -87,11 +114,10 @@ int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void
                       (spec.max_inputs != spec.min_inputs ? " to " + std::to_string(spec.max_inputs) : "") +
                       " input file(s) with -i, got " + std::to_string(inputs.size()));
     if (spec.needs_output && output.empty()) throw bad_input("an output file is required (-o FILE)");
-    for (const auto& input : inputs) {
-      if (!std::filesystem::is_regular_file(input)) throw bad_input(input + ": input file does not exist");
-      context.inputs.emplace_back(input);
-    }
+    for (const auto& input : inputs) context.inputs.emplace_back(input);
     context.output = output;
+    context.resume = !no_resume;
+    check_paths(context.inputs, context.output);
     if (check) return 0;
     if (threads > 0) omp_set_num_threads(threads);
     context.threads = omp_get_max_threads();

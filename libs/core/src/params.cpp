@@ -28,28 +28,68 @@ static ParamType param_type_from_name(const std::string& name, const std::string
   throw bad_input(where + ": unknown parameter type '" + name + "'");
 }
 
+bool Range::contains(double value) const {
+  if (min_open ? !(value > min) : !(value >= min)) return false;
+  return max_open ? value < max : value <= max;
+}
+
+std::string Range::text() const {
+  auto end = [](double v) { return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : format_real(v); };
+  return std::string(min_open || std::isinf(min) ? "(" : "[") + end(min) + ", " + end(max) +
+         (max_open || std::isinf(max) ? ")" : "]");
+}
+
+Range Range::parse(const std::string& text, const std::string& where) {
+  Range range;
+  const auto comma = text.find(',');
+  if (text.size() < 5 || comma == std::string::npos || (text.front() != '(' && text.front() != '[') ||
+      (text.back() != ')' && text.back() != ']'))
+    throw bad_input(where + ": malformed range '" + text + "'");
+  auto end = [&](std::string part) {
+    part.erase(0, part.find_first_not_of(' '));
+    part.erase(part.find_last_not_of(' ') + 1);
+    if (part == "inf") return std::numeric_limits<double>::infinity();
+    if (part == "-inf") return -std::numeric_limits<double>::infinity();
+    double value = 0;
+    const auto [stop, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+    if (ec != std::errc() || stop != part.data() + part.size()) throw bad_input(where + ": malformed range '" + text + "'");
+    return value;
+  };
+  range.min = end(text.substr(1, comma - 1));
+  range.max = end(text.substr(comma + 1, text.size() - comma - 2));
+  range.min_open = text.front() == '(';
+  range.max_open = text.back() == ')';
+  return range;
+}
+
 ParamTable& ParamTable::add(ParamSpec spec) {
   if (find(spec.name) != nullptr) throw std::logic_error("parameter declared twice: " + spec.name);
+  const auto* number = std::get_if<double>(&spec.default_value);
+  const auto* integer = std::get_if<std::int64_t>(&spec.default_value);
+  if ((number && !spec.range.contains(*number)) || (integer && !spec.range.contains(static_cast<double>(*integer))))
+    throw std::logic_error("parameter " + spec.name + ": default outside its range " + spec.range.text());
   specs_.push_back(std::move(spec));
   return *this;
 }
-ParamTable& ParamTable::integer(std::string name, std::int64_t value, std::string unit, std::string description) {
-  return add({std::move(name), ParamType::integer, value, std::move(unit), std::move(description)});
+ParamTable& ParamTable::integer(std::string name, std::int64_t value, std::string unit, std::string description,
+                                Range range) {
+  return add({std::move(name), ParamType::integer, value, std::move(unit), std::move(description), range});
 }
-ParamTable& ParamTable::real(std::string name, double value, std::string unit, std::string description) {
-  return add({std::move(name), ParamType::real, value, std::move(unit), std::move(description)});
+ParamTable& ParamTable::real(std::string name, double value, std::string unit, std::string description, Range range) {
+  return add({std::move(name), ParamType::real, value, std::move(unit), std::move(description), range});
 }
 ParamTable& ParamTable::boolean(std::string name, bool value, std::string description) {
-  return add({std::move(name), ParamType::boolean, value, "", std::move(description)});
+  return add({std::move(name), ParamType::boolean, value, "", std::move(description), Range{}});
 }
 ParamTable& ParamTable::string(std::string name, std::string value, std::string description) {
-  return add({std::move(name), ParamType::string, std::move(value), "", std::move(description)});
+  return add({std::move(name), ParamType::string, std::move(value), "", std::move(description), Range{}});
 }
-ParamTable& ParamTable::real_list(std::string name, std::vector<double> value, std::string unit, std::string description) {
-  return add({std::move(name), ParamType::real_list, std::move(value), std::move(unit), std::move(description)});
+ParamTable& ParamTable::real_list(std::string name, std::vector<double> value, std::string unit, std::string description,
+                                  Range range) {
+  return add({std::move(name), ParamType::real_list, std::move(value), std::move(unit), std::move(description), range});
 }
 ParamTable& ParamTable::string_list(std::string name, std::vector<std::string> value, std::string description) {
-  return add({std::move(name), ParamType::string_list, std::move(value), "", std::move(description)});
+  return add({std::move(name), ParamType::string_list, std::move(value), "", std::move(description), Range{}});
 }
 
 const ParamSpec* ParamTable::find(std::string_view name) const {
@@ -65,8 +105,9 @@ std::string ParamTable::describe_yaml() const {
     out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << spec.name << YAML::Key << "type"
         << YAML::Value << std::string(param_type_name(spec.type)) << YAML::Key << "default"
         << YAML::Value << format_param(spec.default_value) << YAML::Key << "unit" << YAML::Value
-        << spec.unit << YAML::Key << "description" << YAML::Value << spec.description
-        << YAML::EndMap;
+        << spec.unit << YAML::Key << "description" << YAML::Value << spec.description;
+    if (!spec.range.unbounded()) out << YAML::Key << "range" << YAML::Value << spec.range.text();
+    out << YAML::EndMap;
   }
   out << YAML::EndSeq;
   return out.c_str();
@@ -87,6 +128,7 @@ ParamTable ParamTable::from_describe_yaml(const std::string& text, const std::st
     spec.type = param_type_from_name(item["type"].as<std::string>(), source);
     spec.unit = item["unit"] ? item["unit"].as<std::string>() : "";
     spec.description = item["description"] ? item["description"].as<std::string>() : "";
+    if (item["range"]) spec.range = Range::parse(item["range"].as<std::string>(), source + ": " + spec.name);
     spec.default_value = convert_param(spec, YAML::Load(item["default"].as<std::string>()), source);
     table.add(std::move(spec));
   }
@@ -99,12 +141,16 @@ std::string yaml_where(const std::string& file, const YAML::Node& node) {
   return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
+static ParamValue convert_unchecked(const ParamSpec& spec, const YAML::Node& node, const std::string& where);
+
 namespace {
 
 std::string scalar_text(const YAML::Node& node) { return node.IsScalar() ? node.Scalar() : "<not a scalar>"; }
 
 [[noreturn]] void wrong_type(const ParamSpec& spec, const YAML::Node& node, const std::string& where,
                              const std::string& expected) {
+  if (!node.IsDefined() || node.IsNull())
+    throw bad_input(where + ": key '" + spec.name + "': expected " + expected + ", found no value");
   throw bad_input(where + ": key '" + spec.name + "': expected " + expected + ", found '" +
                   (node.IsScalar() ? node.Scalar() : node.IsSequence() ? "a list" : "a mapping") + "'");
 }
@@ -125,7 +171,32 @@ double to_real(const ParamSpec& spec, const YAML::Node& node, const std::string&
 
 }  // namespace
 
+namespace {
+// Every numeric value against the declared range: "key 'x': must lie in (0, 1e+12] Pa, found 1e+300".
+void check_range(const ParamSpec& spec, double value, const std::string& where) {
+  if (spec.range.contains(value)) return;
+  const Range& r = spec.range;
+  const std::string unit = spec.unit.empty() || spec.unit == "1" ? "" : " " + spec.unit;
+  std::string rule;
+  if (r.min == 0 && r.min_open && std::isinf(r.max)) rule = "must be positive";
+  else if (r.min == 0 && !r.min_open && std::isinf(r.max)) rule = "must not be negative";
+  else if (std::isinf(r.max)) rule = std::string("must be ") + (r.min_open ? "above " : "at least ") + format_real(r.min) + unit;
+  else rule = "must lie in " + r.text() + unit;
+  throw bad_input(where + ": key '" + spec.name + "': " + rule + ", found " +
+                  (spec.type == ParamType::integer ? std::to_string(static_cast<std::int64_t>(value)) : format_real(value)));
+}
+}  // namespace
+
 ParamValue convert_param(const ParamSpec& spec, const YAML::Node& node, const std::string& where) {
+  ParamValue value = convert_unchecked(spec, node, where);
+  if (const auto* integer = std::get_if<std::int64_t>(&value)) check_range(spec, static_cast<double>(*integer), where);
+  if (const auto* real = std::get_if<double>(&value)) check_range(spec, *real, where);
+  if (const auto* list = std::get_if<std::vector<double>>(&value))
+    for (double item : *list) check_range(spec, item, where);
+  return value;
+}
+
+static ParamValue convert_unchecked(const ParamSpec& spec, const YAML::Node& node, const std::string& where) {
   switch (spec.type) {
     case ParamType::integer: {
       if (!node.IsScalar()) wrong_type(spec, node, where, "an integer");

@@ -76,6 +76,12 @@ void Simulation::build_neighbours() {
   const Vec3 widths = cell.face_widths();
   int bins[3];
   for (int a = 0; a < 3; ++a) {
+    if (!(widths[a] > 0.0) || !std::isfinite(widths[a])) {
+      std::ostringstream msg;
+      msg << "neighbour search: the cell has collapsed (width " << widths[a] << " m along lattice vector " << a + 1
+          << "): the cell strain per step (loading rate x time step) is far too large";
+      throw numerical_failure(msg.str());
+    }
     if (widths[a] < 2.0 * cutoff) {
       std::ostringstream msg;
       msg << "neighbour search: the cell is " << widths[a] << " m wide along lattice vector " << a + 1

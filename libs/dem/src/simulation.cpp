@@ -110,7 +110,7 @@ void Simulation::set_time_step(double dt, bool force) {
   if (dt > critical && !force) {
     std::ostringstream msg;
     msg << "simulation: time step " << dt << " s exceeds the stable limit " << critical << " s of model '"
-        << sys_.model << "' (pass force to override)";
+        << sys_.model << "' (set key 'force_time_step' to true to override)";
     throw bad_input(msg.str());
   }
   dt_ = dt;
@@ -687,8 +687,9 @@ void Simulation::check_health(bool full_scan) {
       const auto pr = static_cast<std::size_t>(max_overlap_pair_);
       msg << "particles id " << p.id[static_cast<std::size_t>(s.first[pr])] << " and id "
           << p.id[static_cast<std::size_t>(s.second[pr])] << " overlap by " << max_overlap_ratio_
-          << " of the smaller radius (limit " << options_.max_overlap_ratio
-          << "); the time step or loading rate is too large";
+          << " of the smaller radius, above key 'max_overlap_ratio' = " << options_.max_overlap_ratio
+          << ": the material is too soft for the load (key 'shear_modulus'), or the time step or loading rate is "
+             "too large";
     } else {
       msg << "non-finite contact overlap";
     }

@@ -58,7 +58,33 @@ Handle untimed_plist(hid_t plist_class) {
   return plist;
 }
 
-[[noreturn]] void fail_write(const std::string& what) { throw io_failure(what + ": HDF5 write failed"); }
+// What the HDF5 error stack says went wrong: the system's error text when the file driver
+// recorded one ("No space left on device"), else the innermost message.
+std::string hdf5_error_text() {
+  struct Walk {
+    std::string innermost, system;
+  } walk;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_UPWARD,
+      [](unsigned, const H5E_error2_t* error, void* data) -> herr_t {
+        auto& w = *static_cast<Walk*>(data);
+        const std::string desc = error->desc != nullptr ? error->desc : "";
+        if (w.innermost.empty()) w.innermost = desc;
+        const auto at = desc.find("error message = '");
+        if (at != std::string::npos && w.system.empty()) {
+          const auto begin = at + 17;
+          w.system = desc.substr(begin, desc.find('\'', begin) - begin);
+        }
+        return 0;
+      },
+      &walk);
+  if (!walk.system.empty()) return walk.system;
+  return walk.innermost.empty() ? "no detail from the HDF5 library" : walk.innermost;
+}
+
+[[noreturn]] void fail_write(const std::string& what) {
+  throw io_failure(what + ": HDF5 write failed (" + hdf5_error_text() + ")");
+}
 
 hsize_t element_count(const Shape& shape) {
   return std::accumulate(shape.begin(), shape.end(), hsize_t{1}, std::multiplies<>());
@@ -123,9 +149,15 @@ File File::create(const std::filesystem::path& path) {
   const std::string name = path.string();
   Handle fcpl = plist_handle(H5Pcreate(H5P_FILE_CREATE));
   H5Pset_obj_track_times(fcpl.id(), false);
-  Handle handle = file_handle(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, fcpl.id(), H5P_DEFAULT));
-  if (!handle.valid()) throw io_failure(name + ": cannot create HDF5 file");
-  return {std::move(handle), name};
+  // Closing the file closes every object still open in it, so a failed write (a full disk)
+  // leaves no handle for the library's shutdown to trip over.
+  Handle fapl = plist_handle(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_fclose_degree(fapl.id(), H5F_CLOSE_STRONG);
+  Handle handle = file_handle(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id()));
+  if (!handle.valid()) throw io_failure(name + ": cannot create HDF5 file (" + hdf5_error_text() + ")");
+  File file(std::move(handle), name);
+  file.writable_ = true;
+  return file;
 }
 
 Group File::root() const {
@@ -135,8 +167,35 @@ Group File::root() const {
 
 void File::close() {
   if (!handle_.valid()) return;
-  if (H5Fflush(handle_.id(), H5F_SCOPE_GLOBAL) < 0) throw io_failure(name_ + ": flush failed");
-  if (H5Fclose(handle_.release()) < 0) throw io_failure(name_ + ": close failed");
+  if (writable_) {
+    // No NaN or infinity leaves a writer unless the file's schema documents it for that dataset.
+    try {
+      require_finite(*this);
+    } catch (...) {
+      discard();
+      throw;
+    }
+  }
+  if (H5Fflush(handle_.id(), H5F_SCOPE_GLOBAL) < 0) {
+    const std::string why = hdf5_error_text();
+    discard();
+    throw io_failure(name_ + ": flush failed (" + why + ")");
+  }
+  const hid_t id = handle_.release();
+  if (H5Fclose(id) < 0) throw io_failure(name_ + ": close failed (" + hdf5_error_text() + ")");
+}
+
+void File::discard() {
+  // Strong close degree: this closes the objects still open too. Errors are expected here
+  // (the data could not be written) and the caller reports the first one.
+  if (handle_.valid()) H5Fclose(handle_.release());
+}
+
+File::~File() {
+  try {
+    discard();
+  } catch (...) {
+  }
 }
 
 // ---- Group ------------------------------------------------------------------------------

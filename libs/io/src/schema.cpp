@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <functional>
 
 #include "graintrace/core/error.hpp"
@@ -55,6 +56,7 @@ Schema parse_schema(const EmbeddedSchema& source) {
     rule.unit = d.second["unit"].as<std::string>();
     rule.required = !d.second["required"] || d.second["required"].as<bool>();
     rule.description = d.second["description"] ? d.second["description"].as<std::string>() : "";
+    rule.nonfinite = d.second["nonfinite"] && d.second["nonfinite"].as<bool>();
     kind.datasets.push_back(std::move(rule));
   }
   return kind;
@@ -171,6 +173,67 @@ std::string instance_of(const std::string& rule, const std::string& path) {
 }
 }  // namespace
 
+namespace {
+// Whether a rule path ("/snapshots/*/position") names `path` ("/snapshots/0a/position").
+bool rule_matches(const std::string& rule, const std::string& path) {
+  std::size_t r = 0, p = 0;
+  while (r < rule.size() && p < path.size()) {
+    if (rule[r] == '*') {
+      const auto next = path.find('/', p);
+      p = next == std::string::npos ? path.size() : next;
+      ++r;
+      continue;
+    }
+    if (rule[r] != path[p]) return false;
+    ++r;
+    ++p;
+  }
+  return r == rule.size() && p == path.size();
+}
+
+void collect_datasets(const Group& group, std::vector<std::string>& out) {
+  for (const auto& name : group.children()) {
+    const std::string path = group.child_path(name);
+    if (group.is_dataset(name)) out.push_back(path);
+    else if (group.has(name)) collect_datasets(group.open_group(name), out);
+  }
+}
+}  // namespace
+
+std::string find_nonfinite(const File& file, const Schema& kind) {
+  const Group root = file.root();
+  std::vector<std::string> datasets;
+  collect_datasets(root, datasets);
+  for (const auto& path : datasets) {
+    if (root.dataset_dtype(path) != Dtype::float64) continue;
+    if (std::any_of(kind.datasets.begin(), kind.datasets.end(),
+                    [&](const DatasetRule& r) { return r.nonfinite && rule_matches(r.path, path); }))
+      continue;
+    Shape shape;
+    const auto values = root.read<double>(path, &shape);
+    for (std::size_t k = 0; k < values.size(); ++k)
+      if (!std::isfinite(values[k])) {
+        const std::size_t row_size = shape.size() > 1 ? values.size() / std::max<hsize_t>(shape[0], 1) : 1;
+        return "dataset " + path + " holds " + (std::isnan(values[k]) ? "NaN" : "infinity") + " at element " +
+               std::to_string(k) + " (row " + std::to_string(k / std::max<std::size_t>(row_size, 1)) + ")";
+      }
+  }
+  return "";
+}
+
+void require_finite(const File& file) {
+  const Group root = file.root();
+  if (!root.has_attribute("schema")) return;
+  const std::string name = root.string_attribute("schema");
+  const auto& table = all_schemas();
+  const auto kind = table.find(name);
+  if (kind == table.end()) return;
+  const std::string found = find_nonfinite(file, kind->second);
+  if (!found.empty())
+    throw numerical_failure(file.name() + ": refusing to write a non-finite value: " + found + " (schema " + name +
+                            " allows none there)");
+}
+
 void validate(const File& file, const Schema& kind) {
   const Group root = file.root();
   const Stamp found = read_stamp(file);
@@ -224,6 +287,9 @@ void validate(const File& file, const Schema& kind) {
     if (unit != rule.unit)
       throw bad_input(where + " has unit '" + unit + "', expected '" + rule.unit + "'");
   }
+  if (const std::string found = find_nonfinite(file, kind); !found.empty())
+    throw bad_input(file.name() + ": " + found + "; schema " + kind.name + " allows none there (damaged or "
+                    "written by a faulty program)");
 }
 
 File open_checked(const std::string& path, const std::vector<std::string>& kinds) {

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -47,6 +48,15 @@ double sphere_mass(double density, double radius) {
   return density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
 }
 
+// Smallest distance between opposite faces of the cell H (columns are lattice vectors), m.
+double smallest_face_width(const Eigen::Matrix3d& h) {
+  const double volume = std::abs(h.determinant());
+  double width = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+    width = std::min(width, volume / h.col((a + 1) % 3).cross(h.col((a + 2) % 3)).norm());
+  return width;
+}
+
 std::ifstream open_text(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw bad_input(path.string() + ": cannot be read");
@@ -78,6 +88,7 @@ io::ParticleData read_particle_csv(const std::filesystem::path& path, const std:
                     std::to_string(cell.size()) + " values");
   const Eigen::Matrix3d h = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(p.cell.data());
   if (!(h.determinant() > 0)) throw bad_input("key 'cell': the cell has no positive volume");
+  const double cell_width = smallest_face_width(h);
   std::ifstream in = open_text(path);
   std::string line;
   std::map<std::string, std::size_t> column;
@@ -113,6 +124,11 @@ io::ParticleData read_particle_csv(const std::filesystem::path& path, const std:
     };
     p.radius[k] = value("radius");
     if (!(p.radius[k] > 0)) throw bad_input(where + ": column radius: must be positive");
+    // A truncated last number ("1.65e-04" cut to "1.6") reads as a whole, finite field: catch
+    // it by plausibility, for the last line as for every other.
+    if (!(2 * p.radius[k] < cell_width))
+      throw bad_input(where + ": column radius: " + fields[column.at("radius")] + " m is not below half the cell width " +
+                      format_real(cell_width / 2) + " m (truncated or mistyped number?)");
     const char* vectors[3][3] = {{"x", "y", "z"}, {"vx", "vy", "vz"}, {"wx", "wy", "wz"}};
     for (int a = 0; a < 3; ++a) {
       p.position[3 * k + a] = value(vectors[0][a]);
@@ -254,8 +270,30 @@ std::string lammps_data_text(const io::ParticleData& p) {
 
 namespace graintrace::packing {
 
+void check_plausible(const io::ParticleData& particles, const std::string& source) {
+  const Eigen::Matrix3d h = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(particles.cell.data());
+  if (!h.allFinite() || !(h.determinant() > 0)) throw bad_input(source + ": the cell is not finite or has no positive volume");
+  const double width = smallest_face_width(h);
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const double r = particles.radius[k];
+    if (!(r > 0) || !(2 * r < width))
+      throw bad_input(source + ": particle id " + std::to_string(particles.id[k]) + " has radius " + format_real(r) +
+                      " m, not in (0, half the cell width " + format_real(width / 2) + " m)");
+    for (int a = 0; a < 3; ++a)
+      if (!std::isfinite(particles.position[3 * k + a]) || !std::isfinite(particles.velocity[3 * k + a]) ||
+          !std::isfinite(particles.angular_velocity[3 * k + a]))
+        throw bad_input(source + ": particle id " + std::to_string(particles.id[k]) +
+                        " has a non-finite position or velocity");
+  }
+  const double fraction = sphere_solid_fraction(particles);
+  if (!(fraction <= 1))
+    throw bad_input(source + ": solid fraction " + format_real(fraction) +
+                    " is above 1 (radii or cell wrong: truncated or mistyped numbers?)");
+}
+
 void write_packing_file(const std::filesystem::path& path, const io::ParticleData& particles,
                         const Generation& generation, const Provenance& provenance, double wall_seconds) {
+  check_plausible(particles, provenance.inputs.empty() ? path.string() : provenance.inputs.front().first);
   io::AtomicOutput output(path);
   {
     io::File file = io::File::create(output.temp_path());

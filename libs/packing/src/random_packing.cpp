@@ -154,6 +154,13 @@ OverlapReport find_overlaps(const io::ParticleData& particles) {
   OverlapReport report;
   if (particles.size() == 0) return report;
   const Eigen::Matrix3d cell = cell_matrix(particles);
+  if (!cell.allFinite() || !(cell.determinant() > 0))
+    throw bad_input("overlap check: the cell is not finite or has no positive volume");
+  for (std::size_t k = 0; k < particles.size(); ++k)
+    if (!std::isfinite(particles.radius[k]) || !(particles.radius[k] > 0) || !std::isfinite(particles.position[3 * k]) ||
+        !std::isfinite(particles.position[3 * k + 1]) || !std::isfinite(particles.position[3 * k + 2]))
+      throw bad_input("overlap check: particle id " + std::to_string(particles.id[k]) +
+                      " has a non-finite position or a non-positive radius");
   const double max_radius = *std::max_element(particles.radius.begin(), particles.radius.end());
   BinGrid grid(cell, 2 * max_radius);
   auto position = [&](std::size_t k) {

@@ -300,7 +300,19 @@ Manifest load_manifest(const std::string& path) {
     check.error(root, "", "missing key 'pipeline'");
   }
   if (const auto run_dir = root["run_dir"]) {
-    if (auto value = check.scalar(run_dir, "run_dir", "a folder path")) manifest.run_dir = *value;
+    if (auto value = check.scalar(run_dir, "run_dir", "a folder path")) {
+      manifest.run_dir = *value;
+      // Like outputs and stage names, a relative run folder stays inside the manifest's tree;
+      // writing elsewhere takes an explicit absolute path.
+      const std::filesystem::path folder(*value);
+      if (!folder.is_absolute())
+        for (const auto& part : folder)
+          if (part == "..") {
+            check.error(run_dir, "run_dir", "'" + *value + "' leaves the manifest's tree ('..'); give an absolute path "
+                                            "to run elsewhere");
+            break;
+          }
+    }
   } else {
     manifest.run_dir = std::filesystem::path("runs") / manifest.pipeline;
   }

@@ -1,6 +1,7 @@
 #include "graintrace/report/staged_folder.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <fstream>
 
 #include "graintrace/core/error.hpp"
@@ -21,7 +22,7 @@ void StagedFolder::write_text(const std::string& relative, const std::string& te
   std::ofstream out(path, std::ios::binary);
   out << text;
   out.flush();
-  if (!out) throw io_failure(path.string() + ": write failed");
+  if (!out) throw io_failure(path.string() + ": write failed (" + io::errno_text(errno) + ")");
 }
 
 void StagedFolder::discard(const std::string& relative) {

@@ -20,6 +20,23 @@ std::string entry_name(std::string dataset) {
   std::replace(dataset.begin(), dataset.end(), '.', '/');
   return dataset;
 }
+// SHA-256 over every entry of the image (names and bytes), so any damage to a checkpoint's
+// kernel state is found at resume instead of surfacing as a blow-up.
+std::string image_digest(const dem::KernelImage& image) {
+  Sha256 hash;
+  for (const auto& [name, values] : image.reals) {
+    hash.update(name + "\n");
+    hash.update(values.data(), values.size() * sizeof(double));
+  }
+  for (const auto& [name, values] : image.integers) {
+    hash.update(name + "\n");
+    hash.update(values.data(), values.size() * sizeof(std::int64_t));
+  }
+  return hash.hex();
+}
+std::string start_over_hint(const std::filesystem::path& path) {
+  return "delete " + path.string() + " or rerun with --no-resume to start over";
+}
 }  // namespace
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& output) {
@@ -49,6 +66,7 @@ void write_checkpoint(const std::filesystem::path& path, const dem::KernelImage&
     write_records(root.create_group("records"));
     const io::Group stage = root.create_group("stage");
     stage.set_attribute("resume_key", key);
+    stage.set_attribute("image_sha256", image_digest(image));
     const auto step = image.integers.find("system/step");
     stage.set_attribute("step", step != image.integers.end() && !step->second.empty() ? step->second[0] : std::int64_t{-1});
     stage.set_attribute("next_snapshot", next_snapshot);
@@ -61,6 +79,7 @@ void write_checkpoint(const std::filesystem::path& path, const dem::KernelImage&
 std::optional<Checkpoint> read_checkpoint(const std::filesystem::path& path, const std::string& key,
                                           const std::function<void(const io::Group&)>& read_records) {
   if (!std::filesystem::exists(path)) return std::nullopt;
+  try {
   const io::File file = io::open_checked(path.string(), {"graintrace.checkpoint"});
   const io::Group root = file.root();
   const io::Group stage = root.open_group("stage");
@@ -75,8 +94,17 @@ std::optional<Checkpoint> read_checkpoint(const std::filesystem::path& path, con
   for (const auto& name : reals.children()) checkpoint.image.reals[entry_name(name)] = reals.read<double>(name);
   const io::Group integers = root.open_group("kernel/integer");
   for (const auto& name : integers.children()) checkpoint.image.integers[entry_name(name)] = integers.read<std::int64_t>(name);
+  if (stage.has_attribute("image_sha256") && stage.string_attribute("image_sha256") != image_digest(checkpoint.image))
+    throw bad_input(path.string() + ": kernel state does not match its recorded SHA-256");
   read_records(root.open_group("records"));
   return checkpoint;
+  } catch (const Error& e) {
+    // Whatever is wrong inside, the way out is the same: say it is the checkpoint.
+    const std::string what = e.what();
+    throw bad_input(path.string() + ": damaged checkpoint (" +
+                    (what.rfind(path.string() + ": ", 0) == 0 ? what.substr(path.string().size() + 2) : what) + "); " +
+                    start_over_hint(path));
+  }
 }
 
 Checkpointer::Checkpointer(const std::filesystem::path& output, const Provenance& provenance, double minutes)
@@ -89,7 +117,11 @@ std::optional<std::int64_t> Checkpointer::resume(dem::Simulation& simulation,
                                                  const std::function<void(const io::Group&)>& read_records) {
   const auto checkpoint = read_checkpoint(path_, key_, read_records);
   if (!checkpoint) return std::nullopt;
-  dem::restore(simulation, checkpoint->image);
+  try {
+    dem::restore(simulation, checkpoint->image);
+  } catch (const Error& e) {
+    throw bad_input(path_.string() + ": damaged checkpoint (" + e.what() + "); " + start_over_hint(path_));
+  }
   spdlog::info("resumed from {} at step {}", path_.string(), checkpoint->step);
   return checkpoint->next_snapshot;
 }

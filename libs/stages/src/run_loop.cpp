@@ -7,9 +7,68 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <graintrace/contact/registry.hpp>
+#include <graintrace/core/error.hpp>
+
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace graintrace::stages {
+
+void check_material_for_pressure(const dem::System& system, double pressure, double max_overlap_ratio,
+                                 const std::string& pressure_key) {
+  const auto& radius = system.particles.radius;
+  if (radius.empty()) return;
+  double mean_radius = 0;
+  for (double r : radius) mean_radius += r;
+  mean_radius /= static_cast<double>(radius.size());
+  const double d = 2 * mean_radius;
+  const double force = std::numbers::pi * d * d * pressure / 2.7;  // mean normal force, N
+  const double effective_radius = mean_radius / 2;
+  // The model's normal force at an overlap, from its elastic energy (every model declares one).
+  const auto normal_force = [&](double overlap) {
+    return contact::dispatch_model(contact::find_model(system.model), [&]<class Model>(Model) {
+      const auto constants = Model::prepare(system.contact_params);
+      auto energy = [&](double x) {
+        contact::ContactHistory h;
+        h.overlap = x;
+        return Model::elastic_energy(constants, h, effective_radius).normal;
+      };
+      return (energy(overlap * 1.001) - energy(overlap * 0.999)) / (0.002 * overlap);
+    });
+  };
+  const double limit = max_overlap_ratio * mean_radius;
+  if (normal_force(limit) >= force) return;
+  // The overlap that carries the force, by bisection in log overlap (for the message).
+  double lo = limit, hi = limit;
+  while (normal_force(hi) < force && hi < 1e3 * mean_radius) hi *= 2;
+  for (int k = 0; k < 60; ++k) {
+    const double mid = std::sqrt(lo * hi);
+    (normal_force(mid) < force ? lo : hi) = mid;
+  }
+  throw bad_input(fmt::format(
+      "key 'shear_modulus' (model {}): the material is too soft for key '{}' = {:.4g} Pa: a dense packing needs a "
+      "mean contact overlap of about {:.3g} of the radius to carry it, above key 'max_overlap_ratio' = {:.3g} "
+      "(use a stiffer material or a lower pressure)",
+      system.model, pressure_key, pressure, hi / mean_radius, max_overlap_ratio));
+}
+
+void check_strain_per_step(double rate, double time_step, const std::string& rate_source) {
+  constexpr double k_limit = 1e-3;
+  const double strain = std::abs(rate) * time_step;
+  if (std::isfinite(strain) && strain <= k_limit) return;
+  throw bad_input(fmt::format("{} gives an axial rate of {:.4g} s-1, which with key 'time_step' {:.4g} s strains the "
+                              "cell by {:.3g} per step, above {:g} (lower the rate or the time step)",
+                              rate_source, rate, time_step, strain, k_limit));
+}
+
+void check_step_budget(double expected_steps, std::int64_t max_steps, const std::string& what) {
+  if (std::isfinite(expected_steps) && expected_steps <= static_cast<double>(max_steps)) return;
+  throw bad_input(fmt::format("{} needs about {:.3g} steps, more than key 'max_steps' = {} (raise max_steps if this "
+                              "is meant, or check the rate, the time step and shear_modulus)",
+                              what, expected_steps, max_steps));
+}
 
 Progress::Progress(std::string what, double total)
     : what_(std::move(what)), total_(total), terminal_(isatty(STDERR_FILENO) != 0),

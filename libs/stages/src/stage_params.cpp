@@ -5,24 +5,27 @@
 
 namespace graintrace::stages {
 
+// Ranges are physical bounds, checked wherever parameters are resolved (run, --check, driver).
 void declare_engine_params(ParamTable& table, double friction_default) {
   table.string("model", "hertz_mindlin", "contact model: " + contact::model_names())
-      .real("shear_modulus", 29.0e9, "Pa", "grain shear modulus G (paper: 29 GPa)")
-      .real("poisson_ratio", 0.15, "1", "grain Poisson ratio (paper: 0.15)")
-      .real("friction", friction_default, "1", "inter-particle friction coefficient mu (paper: 0.6)")
-      .real("normal_damping_ratio", 0.0, "1", "viscous normal damping, fraction of critical (0: off)")
-      .real("tangential_damping_ratio", 0.0, "1", "viscous tangential damping, fraction of critical (0: off)")
-      .real("local_damping", 0.0, "1", "Cundall local damping coefficient (0: off)")
-      .real("linear_normal_stiffness", 1.0e5, "N m-1", "k_n of the linear model")
-      .real("linear_tangential_stiffness", 8.0e4, "N m-1", "k_t of the linear model")
-      .real("time_step", 0.0, "s", "time step (0: safety_factor x the critical step)")
-      .real("safety_factor", 0.3, "1", "time step / critical step when time_step is 0")
+      .real("shear_modulus", 29.0e9, "Pa", "grain shear modulus G (paper: 29 GPa)", Range::positive(1e12))
+      .real("poisson_ratio", 0.15, "1", "grain Poisson ratio (paper: 0.15)", Range::open(-1, 0.5))
+      .real("friction", friction_default, "1", "inter-particle friction coefficient mu (paper: 0.6)", Range::non_negative())
+      .real("normal_damping_ratio", 0.0, "1", "viscous normal damping, fraction of critical (0: off)", Range::non_negative())
+      .real("tangential_damping_ratio", 0.0, "1", "viscous tangential damping, fraction of critical (0: off)",
+             Range::non_negative())
+      .real("local_damping", 0.0, "1", "Cundall local damping coefficient (0: off)", Range{0, 1, false, true})
+      .real("linear_normal_stiffness", 1.0e5, "N m-1", "k_n of the linear model", Range::positive())
+      .real("linear_tangential_stiffness", 8.0e4, "N m-1", "k_t of the linear model", Range::positive())
+      .real("time_step", 0.0, "s", "time step (0: safety_factor x the critical step)", Range{0, 1, false, true})
+      .real("safety_factor", 0.3, "1", "time step / critical step when time_step is 0", Range::positive(1))
       .boolean("force_time_step", false, "accept a time_step above the stable limit")
-      .real("skin", 0.2, "1", "Verlet skin as a fraction of the mean radius")
-      .real("max_overlap_ratio", 0.05, "1", "blow-up guard: overlap / smaller radius")
-      .real("strong_force_ratio", 1.0, "1", "a contact is strong above this x the mean normal force")
-      .integer("steps", 1000, "", "fixed mode: steps to run")
-      .real("checkpoint_minutes", 10.0, "min", "wall time between checkpoints (OUTPUT.checkpoint; 0: none)");
+      .real("skin", 0.2, "1", "Verlet skin as a fraction of the mean radius", Range::positive())
+      .real("max_overlap_ratio", 0.05, "1", "blow-up guard: overlap / smaller radius", Range::positive(1))
+      .real("strong_force_ratio", 1.0, "1", "a contact is strong above this x the mean normal force", Range::positive())
+      .integer("steps", 1000, "", "fixed mode: steps to run", Range::non_negative())
+      .real("checkpoint_minutes", 10.0, "min", "wall time between checkpoints (OUTPUT.checkpoint; 0: none)",
+              Range::non_negative());
 }
 
 void apply_contact_params(const Params& params, dem::System& system, const std::string& friction_key) {

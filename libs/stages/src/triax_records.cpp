@@ -16,6 +16,20 @@ geom::Vec3 log_strain(const geom::PeriodicCell& cell, const geom::Mat3& referenc
 // ---- Series -----------------------------------------------------------------------------
 
 void Series::add(const dem::Diagnostics& d, const geom::Vec3& strain) {
+  // A row never holds NaN or infinity: the run stops here, naming the quantity and the step.
+  const std::pair<const char*, double> quantities[] = {
+      {"axial strain", strain[0]}, {"lateral strain", strain[1]}, {"mean stress p", d.pressure},
+      {"deviator stress q", d.deviator_stress}, {"void ratio", d.void_ratio},
+      {"kinetic energy", d.translational_kinetic_energy + d.rotational_kinetic_energy},
+      {"elastic energy", d.normal_elastic_energy + d.tangential_elastic_energy}, {"boundary work", d.boundary_work},
+      {"friction work", d.friction_work}, {"unbalanced force ratio", d.unbalanced_force_ratio},
+      {"inertial number", d.inertial_number}, {"time", d.time}};
+  for (const auto& [name, value] : quantities)
+    if (!std::isfinite(value))
+      throw numerical_failure("step " + std::to_string(d.step) + ": " + name + " is " +
+                              (std::isnan(value) ? "NaN" : "infinite") + " (the run has blown up; nothing was written)");
+  if (!d.stress.allFinite())
+    throw numerical_failure("step " + std::to_string(d.step) + ": the stress tensor is not finite (the run has blown up)");
   step_.push_back(d.step);
   time_.push_back(d.time);
   strain_.insert(strain_.end(), {strain[0], strain[1], strain[2]});

@@ -1,12 +1,16 @@
 // Declared parameters of a program (ParamTable) and their resolved values (Params).
 // Every program declares its parameters once, with type, default, unit and meaning; values
 // come from a YAML file and `--set key=value` overrides, are checked strictly (unknown key,
-// wrong type, non-finite number) and are written back out canonically with every default,
+// wrong type, non-finite number, outside the declared physical range) wherever values are
+// resolved (a run, `--check`, the driver's manifest check) and are written back out canonically with every default,
 // so provenance and driver fingerprints see exactly what ran.
 #pragma once
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <string_view>
@@ -24,6 +28,29 @@ enum class ParamType { integer, real, boolean, string, real_list, string_list };
 using ParamValue = std::variant<std::int64_t, double, bool, std::string, std::vector<double>,
                                 std::vector<std::string>>;
 
+/// The values a numeric parameter may take (each element, for lists): [min, max], either end
+/// open or infinite. Declared with the parameter, so every resolution checks it.
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();  ///< lower bound
+  double max = std::numeric_limits<double>::infinity();   ///< upper bound
+  bool min_open = false;  ///< min itself is excluded
+  bool max_open = false;  ///< max itself is excluded
+  /// (0, max]: strictly positive, at most `max`.
+  [[nodiscard]] static Range positive(double max = std::numeric_limits<double>::infinity()) { return {0, max, true, false}; }
+  /// [0, max].
+  [[nodiscard]] static Range non_negative(double max = std::numeric_limits<double>::infinity()) { return {0, max, false, false}; }
+  /// [min, max].
+  [[nodiscard]] static Range closed(double min, double max) { return {min, max, false, false}; }
+  /// (min, max).
+  [[nodiscard]] static Range open(double min, double max) { return {min, max, true, true}; }
+  [[nodiscard]] bool unbounded() const { return !std::isfinite(min) && !std::isfinite(max); }
+  [[nodiscard]] bool contains(double value) const;
+  /// "(0, 1e+12]", "[0, inf)" — the form `--describe-params` writes and reads back.
+  [[nodiscard]] std::string text() const;
+  /// Parses text(); throws bad_input naming `where`.
+  [[nodiscard]] static Range parse(const std::string& text, const std::string& where);
+};
+
 /// One declared parameter.
 struct ParamSpec {
   std::string name;         ///< key in YAML and in --set
@@ -31,16 +58,19 @@ struct ParamSpec {
   ParamValue default_value; ///< value when not given
   std::string unit;         ///< SI unit, "" when dimensionless
   std::string description;  ///< one line: what it means
+  Range range;              ///< allowed values (numbers and number lists)
 };
 
 /// The parameters a program accepts.
 class ParamTable {
  public:
-  ParamTable& integer(std::string name, std::int64_t value, std::string unit, std::string description);
-  ParamTable& real(std::string name, double value, std::string unit, std::string description);
+  ParamTable& integer(std::string name, std::int64_t value, std::string unit, std::string description,
+                      Range range = {});
+  ParamTable& real(std::string name, double value, std::string unit, std::string description, Range range = {});
   ParamTable& boolean(std::string name, bool value, std::string description);
   ParamTable& string(std::string name, std::string value, std::string description);
-  ParamTable& real_list(std::string name, std::vector<double> value, std::string unit, std::string description);
+  ParamTable& real_list(std::string name, std::vector<double> value, std::string unit, std::string description,
+                        Range range = {});
   ParamTable& string_list(std::string name, std::vector<std::string> value, std::string description);
 
   [[nodiscard]] const std::vector<ParamSpec>& specs() const { return specs_; }

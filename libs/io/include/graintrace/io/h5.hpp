@@ -124,14 +124,25 @@ class File {
   [[nodiscard]] static File create(const std::filesystem::path& path);
   [[nodiscard]] Group root() const;
   [[nodiscard]] const std::string& name() const { return name_; }
-  /// Flushes and closes; errors become io_failure.
+  File(File&&) noexcept = default;
+  File& operator=(File&&) noexcept = default;
+  ~File();
+  /// Flushes and closes; a NaN or infinity the schema does not allow becomes numerical_failure
+  /// (nothing of the file is kept), a write the system refused io_failure with its reason.
   void close();
+  /// Closes without reporting errors, with every object still open in the file (after a failure).
+  void discard();
 
  private:
   File(Handle handle, std::string name) : handle_(std::move(handle)), name_(std::move(name)) {}
   Handle handle_;
   std::string name_;
+  bool writable_ = false;
 };
+
+/// Throws numerical_failure naming the dataset and element when a float dataset of `file`
+/// holds NaN or infinity that its schema (the file's stamp) does not allow (schema.cpp).
+void require_finite(const File& file);
 
 /// A 2-D dataset of `columns` columns that grows by appending rows (chunked, compressed).
 class Table {

@@ -41,6 +41,7 @@ struct DatasetRule {
   std::string unit;
   bool required = true;
   std::string description;
+  bool nonfinite = false;  ///< documented to hold NaN or infinity ("nonfinite: true"); else none may
 };
 
 /// One file kind.
@@ -69,6 +70,10 @@ struct Stamp {
   std::int64_t version = 0;
 };
 [[nodiscard]] Stamp read_stamp(const File& file);
+
+/// Where a float dataset of `file` holds NaN or infinity that `kind` does not document for it:
+/// "dataset /series/pressure holds NaN at element 12 (row 12)", or "" when there is none.
+[[nodiscard]] std::string find_nonfinite(const File& file, const Schema& kind);
 
 /// Checks a file against a schema; throws bad_input with file, dataset, found and expected.
 void validate(const File& file, const Schema& kind);

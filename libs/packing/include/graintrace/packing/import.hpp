@@ -30,6 +30,11 @@ void wrap_positions(io::ParticleData& particles);
 }  // namespace graintrace::packing
 
 namespace graintrace::packing {
+/// Refuses (bad_input naming `source`) particles no packing can have: a cell that is not
+/// finite or has no volume, a radius not in (0, half the cell width), a non-finite position or
+/// velocity, a solid fraction above 1. write_packing_file checks every packing with it.
+void check_plausible(const io::ParticleData& particles, const std::string& source);
+
 /// How a packing was made, for /generation.
 struct Generation {
   std::string method;            ///< "random", "csv" or "lammps"
