@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   spec.summary = "Test stand-in for a pipeline stage.";
   spec.max_inputs = 8;
   spec.params.real("value", 0.0, "", "number written into the output")
-      .integer("sleep_ms", 0, "ms", "time spent with the output half written")
+      .integer("sleep_ms", 0, "ms", "time spent with the output half written", graintrace::Range::non_negative())
       .boolean("fail", false, "exit with code 3 instead of writing the output")
       .string("marker_dir", "", "folder for start/end marker files (\"\": none)");
   return graintrace::run_app(argc, argv, spec, [](graintrace::AppContext& context) {

@@ -26,6 +26,16 @@ TEST(ManifestErrors, MalformedYaml) {
   expect_refused(k_header + "  a: {program: gt-fake-stage, outputs: [a.txt]\n", "5:1", {"malformed YAML"});
 }
 
+TEST(ManifestErrors, RunDirLeavingTheTree) {
+  expect_refused("pipeline: t\nrun_dir: ../../x\nstages:\n  a: {program: gt-fake-stage, outputs: [a.txt]}\n", "2:10",
+                 {"run_dir", "leaves the manifest's tree"});
+}
+
+TEST(ManifestErrors, ParameterOutsideItsRange) {
+  expect_refused(k_header + "  a:\n    program: gt-fake-stage\n    outputs: [a.txt]\n    params: {sleep_ms: -1}\n",
+                 "7:25", {"stages.a.params", "sleep_ms", "must not be negative"});
+}
+
 TEST(ManifestErrors, EmptyFile) { expect_refused("", "1:1", {"manifest is empty"}); }
 
 TEST(ManifestErrors, CommentsOnlyIsEmpty) { expect_refused("# nothing here\n\n", "1:1", {"manifest is empty"}); }

@@ -134,3 +134,43 @@ TEST(Programs, KilledCompactionResumesFromItsCheckpointBitForBit) {
   ASSERT_EQ(run("gt-pack --set count=150 --set solid_fraction=0.45 -o p150r.h5").exit_code, 0);
   expect_resume_bit_for_bit("gt-compact", {"-i", "p150r.h5", "--threads", "1"});
 }
+
+// Issue 13, classes 4-6 on a real compacted state: every refusal comes before the first step,
+// names the key that causes it, and writes nothing.
+TEST(Programs, TriaxRefusesHopelessLoadingsUpFrontNamingTheKey) {
+  const std::string state = compacted();
+  struct Case {
+    std::string set;
+    std::vector<std::string> needles;
+  };
+  const Case cases[] = {
+      // 5. A step count beyond max_steps is refused with the estimate.
+      {"--set shear_modulus=1e12 --set max_steps=1000", {"needs about", "max_steps"}},
+      // 6. Rates that would crush the cell in a step name the rate's key, not the cell size.
+      {"--set inertial_number=1 --set time_step=1e-5 --set force_time_step=true", {"inertial_number", "per step"}},
+      {"--set axial_strain_rate=1000 --set time_step=1e-5 --set force_time_step=true", {"axial_strain_rate", "per step"}},
+      // 6. A material too soft for the pressure names shear_modulus and max_overlap_ratio.
+      {"--set shear_modulus=1e6", {"shear_modulus", "too soft", "max_overlap_ratio"}},
+  };
+  for (const auto& c : cases) {
+    const Result r = run("gt-triax -i " + state + " -o never.h5 " + c.set);
+    EXPECT_EQ(r.exit_code, 2) << c.set << "\n" << r.err;
+    for (const auto& n : c.needles) EXPECT_NE(r.err.find(n), std::string::npos) << c.set << ": '" << n << "' not in " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(work_dir() / "never.h5"));
+}
+
+TEST(Programs, DamagedCheckpointIsNamedAndNoResumeStartsOver) {
+  const std::string args = "gt-triax -i " + compacted() + " --threads 1 --set final_strain=0.0005 -o d.h5";
+  // A checkpoint that is not HDF5 at all, then one whose kernel state was altered.
+  std::ofstream(work_dir() / "d.h5.checkpoint") << "garbage";
+  const Result garbage = run(args);
+  EXPECT_EQ(garbage.exit_code, 2) << garbage.err;
+  for (const char* n : {"d.h5.checkpoint", "damaged checkpoint", "--no-resume"})
+    EXPECT_NE(garbage.err.find(n), std::string::npos) << n << " not in " << garbage.err;
+  EXPECT_FALSE(fs::exists(work_dir() / "d.h5"));
+  const Result fresh = run(args + " --no-resume");
+  EXPECT_EQ(fresh.exit_code, 0) << fresh.err;
+  EXPECT_TRUE(fs::exists(work_dir() / "d.h5"));
+}

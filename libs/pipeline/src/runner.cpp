@@ -145,6 +145,12 @@ std::vector<std::string> Runner::reasons(std::size_t k, const Sources& now, cons
       else if (o >= record->outputs.size() || record->outputs[o].sha256 != *hash)
         why.push_back("output " + name + " changed");
     }
+    for (const auto& side : record->side_outputs) {
+      const auto hash = cache_.hash(side.path);
+      const auto name = std::filesystem::path(side.path).lexically_relative(stage.folder).string();
+      if (!hash) why.push_back("output " + name + " missing");
+      else if (*hash != side.sha256) why.push_back("output " + name + " changed");
+    }
   }
   for (const auto u : stage.upstream)
     if (will_run[u]) why.push_back("upstream " + plan_.stages[u].name + " will run");
@@ -211,13 +217,26 @@ void Runner::finish(std::size_t k, int exit_code) {
   }
   if (exit_code != 0) return fail(k, exit_code, "exit code " + std::to_string(exit_code));
   const Sources& now = sources_[k];
-  StageRecord record{now.fingerprint, stage.program.string(), now.program_sha256, now.params_sha256, {}, {}};
+  StageRecord record{now.fingerprint, stage.program.string(), now.program_sha256, now.params_sha256, {}, {}, {}};
   for (std::size_t i = 0; i < stage.inputs.size(); ++i) record.inputs.push_back({stage.inputs[i].path.string(), *now.inputs[i]});
   for (const auto& output : stage.outputs) {
     const auto hash = cache_.hash(output);
     if (!hash) return fail(k, static_cast<int>(ExitCode::failure), "exited 0 but did not write " + output.string());
     record.outputs.push_back({output.string(), *hash});
   }
+  // Side files: whatever else the stage left in its own folder, but the driver's own files.
+  std::error_code ec;
+  std::vector<std::filesystem::path> side;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(stage.folder, ec)) {
+    const auto& path = entry.path();
+    if (!entry.is_regular_file(ec) || path.filename().string().front() == '.') continue;
+    if (path == stage.params_file() || path == stage.log_file()) continue;
+    if (std::find(stage.outputs.begin(), stage.outputs.end(), path) != stage.outputs.end()) continue;
+    side.push_back(path);
+  }
+  std::sort(side.begin(), side.end());
+  for (const auto& path : side)
+    if (const auto hash = cache_.hash(path)) record.side_outputs.push_back({path.string(), *hash});
   lock_.set(stage.name, std::move(record));
   lock_.save();
   cache_.save();

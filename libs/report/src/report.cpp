@@ -3,6 +3,8 @@
 // that writes it) when they are absent or hold nothing to show.
 #include "graintrace/report/report.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
@@ -998,6 +1000,11 @@ BuiltReport build_report(const std::vector<std::filesystem::path>& inputs, const
 void write_report(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& index_html,
                   const ReportOptions& options, const Provenance& provenance) {
   BuiltReport report = build_report(inputs, options, provenance);
+  // Say on the log, not only in the page, which parts the inputs could not fill.
+  for (const auto& section : report.document.sections)
+    for (const auto& block : section.blocks)
+      if (const auto* gap = std::get_if<NotAvailable>(&block))
+        spdlog::warn("section '{}': {} not filled: {}", section.title, gap->what, gap->why);
   const std::filesystem::path folder = index_html.has_parent_path() ? index_html.parent_path() : ".";
   StagedFolder out(folder);
   const Plotter plotter(options.gnuplot);

@@ -24,6 +24,9 @@ struct StageRecord {
   std::string params_sha256;        ///< hash of the canonical params text
   std::vector<FileRecord> inputs;   ///< inputs in -i order
   std::vector<FileRecord> outputs;  ///< outputs in -o order
+  /// Every other file the stage wrote into its folder (side files: triax.xdmf.h5, report
+  /// figures), tracked like outputs: one missing or changed makes the stage stale.
+  std::vector<FileRecord> side_outputs;
 };
 
 /// The lock file of a run folder.
