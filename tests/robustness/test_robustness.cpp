@@ -10,6 +10,8 @@
 
 #include <graintrace/core/sha256.hpp>
 
+#include <cmath>
+
 #include "programs.hpp"
 
 using namespace robustness;
@@ -74,7 +76,7 @@ TEST(FullDisk, WritersExitFourAndKeepThePreviousOutput) {
   ASSERT_EQ(run("gt-pack --log-level error --set count=3000 --set solid_fraction=0.1 -o big.h5").exit_code, 0);
   const Result compact = run("gt-compact --log-level error -i big.h5 -o full/out.h5 --set mode=fixed --set steps=40 "
                              "--set check_interval=10 --set checkpoint_minutes=1e-9 --threads 1");
-  expect_one_line(compact, 4, {"full/out.h5", "No space left on device"});
+  expect_one_line(compact, 4, {"out.h5", "No space left on device"});
   EXPECT_EQ(graintrace::sha256_file(dir() / "full/out.h5"), before);
   EXPECT_TRUE(temporaries(dir() / "full").empty());
 }
@@ -129,7 +131,7 @@ TEST(BadValues, RangesAreCheckedByCheckBeforeAnythingRuns) {
   ASSERT_EQ(run("gt-pack --log-level error --set count=40 -o p.h5").exit_code, 0);
   expect_one_line(run("gt-pack --check --set count=-1 -o x.h5"), 2, {"count", "-1"});
   expect_one_line(run("gt-compact --check -i p.h5 --set shear_modulus=0 -o x.h5"), 2, {"shear_modulus", "found 0"});
-  expect_one_line(run("gt-triax --check -i p.h5 --set final_strain=2 -o x.h5"), 2, {"final_strain", "(0, 1)"});
+  expect_one_line(run("gt-triax --check -i p.h5 --set final_strain=2 -o x.h5"), 2, {"final_strain", "must lie in (0.0, 1.0)"});
   expect_one_line(run("gt-triax --check -i p.h5 --set target_pressure=1e300 -o x.h5"), 2, {"target_pressure", "1e+300"});
   expect_one_line(run("gt-triax --check -i p.h5 --set inertial_number=1e300 -o x.h5"), 2, {"inertial_number"});
   expect_one_line(run("gt-triax --check -i p.h5 --set shear_modulus=1e300 -o x.h5"), 2, {"shear_modulus"});

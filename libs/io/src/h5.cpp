@@ -1,7 +1,15 @@
 // The one file that calls H5?close; everything else holds Handles.
 #include "graintrace/io/h5.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <vector>
+#include <atomic>
+#include <cstdlib>
 #include <numeric>
 
 #include "graintrace/core/error.hpp"
@@ -114,7 +122,29 @@ const char* dtype_name(Dtype dtype) {
   return "?";
 }
 
-void silence_hdf5_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+namespace {
+// HDF5 1.10 keeps the identifier of a file whose close failed (a full disk) and its shutdown
+// handler then closes it again and crashes. So the library's own exit handler is replaced by
+// ours, which shuts the library down unless a close has failed: then there is nothing left
+// worth flushing, and the program exits with its error instead of a segmentation fault.
+std::atomic<bool> g_close_failed{false};
+void shut_down_library() {
+  if (!g_close_failed.load()) H5close();
+}
+void prepare_library() {
+  static const bool prepared = [] {
+    H5dont_atexit();  // only effective before the library's first use
+    std::atexit(shut_down_library);
+    return true;
+  }();
+  (void)prepared;
+}
+}  // namespace
+
+void silence_hdf5_errors() {
+  prepare_library();
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 Handle& Handle::operator=(Handle&& other) noexcept {
   if (this != &other) {
@@ -133,12 +163,77 @@ void Handle::reset() {
 
 // ---- File -------------------------------------------------------------------------------
 
+namespace {
+// HDF5 1.10 trusts the sizes and indices in a file's global heap (variable-length strings:
+// every `unit` and provenance attribute) and can crash reading a damaged one. So before a
+// file is read, a child process reads its whole structure: every object and attribute and
+// every string dataset. A crash there becomes a bad_input naming the file.
+herr_t read_attribute_cb(hid_t location, const char* name, const H5A_info_t*, void*) {
+  const hid_t attribute = H5Aopen(location, name, H5P_DEFAULT);
+  if (attribute < 0) return 0;
+  const hid_t type = H5Aget_type(attribute), space = H5Aget_space(attribute);
+  const hssize_t count = H5Sget_simple_extent_npoints(space);
+  const size_t size = H5Tget_size(type);
+  if (count > 0 && count < (1 << 20) && size > 0 && size < (1 << 20)) {
+    if (H5Tis_variable_str(type) > 0) {
+      std::vector<char*> texts(static_cast<std::size_t>(count), nullptr);
+      if (H5Aread(attribute, type, texts.data()) >= 0) H5Dvlen_reclaim(type, space, H5P_DEFAULT, texts.data());
+    } else {
+      std::vector<unsigned char> bytes(static_cast<std::size_t>(count) * size);
+      (void)H5Aread(attribute, type, bytes.data());
+    }
+  }
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Aclose(attribute);
+  return 0;
+}
+
+herr_t read_object_cb(hid_t file, const char* name, const H5O_info_t* info, void*) {
+  const hid_t object = H5Oopen(file, name, H5P_DEFAULT);
+  if (object < 0) return 0;
+  H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, nullptr, read_attribute_cb, nullptr);
+  if (info->type == H5O_TYPE_DATASET) {
+    const hid_t type = H5Dget_type(object), space = H5Dget_space(object);
+    const hssize_t count = H5Sget_simple_extent_npoints(space);
+    if (H5Tis_variable_str(type) > 0 && count > 0 && count < (1 << 24)) {
+      std::vector<char*> texts(static_cast<std::size_t>(count), nullptr);
+      if (H5Dread(object, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, texts.data()) >= 0)
+        H5Dvlen_reclaim(type, space, H5P_DEFAULT, texts.data());
+    }
+    H5Sclose(space);
+    H5Tclose(type);
+  }
+  H5Oclose(object);
+  return 0;
+}
+
+void require_structure_readable(const std::string& name) {
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) return;  // cannot check; read as before
+  if (child == 0) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const hid_t file = H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (file >= 0) H5Ovisit2(file, H5_INDEX_NAME, H5_ITER_INC, read_object_cb, nullptr, H5O_INFO_BASIC);
+    ::_exit(0);  // no library shutdown: nothing was written
+  }
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status))
+    throw bad_input(name + ": damaged file structure (the HDF5 library crashed reading it, signal " +
+                    std::to_string(WTERMSIG(status)) + "); regenerate the file");
+}
+}  // namespace
+
 File File::open_read(const std::filesystem::path& path) {
   silence_hdf5_errors();
   const std::string name = path.string();
   if (!std::filesystem::is_regular_file(path)) throw bad_input(name + ": file does not exist");
   if (H5Fis_hdf5(name.c_str()) <= 0)
     throw bad_input(name + ": not a readable HDF5 file (truncated, corrupt or another format)");
+  require_structure_readable(name);
   Handle handle = file_handle(H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!handle.valid()) throw bad_input(name + ": cannot open HDF5 file (truncated or corrupt)");
   return {std::move(handle), name};
@@ -182,13 +277,16 @@ void File::close() {
     throw io_failure(name_ + ": flush failed (" + why + ")");
   }
   const hid_t id = handle_.release();
-  if (H5Fclose(id) < 0) throw io_failure(name_ + ": close failed (" + hdf5_error_text() + ")");
+  if (H5Fclose(id) < 0) {
+    g_close_failed = true;
+    throw io_failure(name_ + ": close failed (" + hdf5_error_text() + ")");
+  }
 }
 
 void File::discard() {
   // Strong close degree: this closes the objects still open too. Errors are expected here
   // (the data could not be written) and the caller reports the first one.
-  if (handle_.valid()) H5Fclose(handle_.release());
+  if (handle_.valid() && H5Fclose(handle_.release()) < 0) g_close_failed = true;
 }
 
 File::~File() {

@@ -76,6 +76,14 @@ ParticleData read_particles(const Group& root) {
   // Semantic checks the schema's shapes cannot express.
   const std::string where = root.file() + ": ";
   const auto shape_count = static_cast<std::int32_t>(p.shapes.name.size());
+  {
+    const double* h = p.cell.data();  // row-major H
+    const double volume = h[0] * (h[4] * h[8] - h[5] * h[7]) - h[1] * (h[3] * h[8] - h[5] * h[6]) +
+                          h[2] * (h[3] * h[7] - h[4] * h[6]);
+    if (!std::isfinite(volume) || !(volume > 0))
+      throw bad_input(where + "dataset /particles/all/box/edges: the cell has no positive finite volume (found " +
+                      std::to_string(volume) + " m3)");
+  }
   for (std::size_t k = 0; k < p.size(); ++k) {
     if (p.species[k] < 0 || p.species[k] >= shape_count)
       throw bad_input(where + "dataset /particles/all/species: row " + std::to_string(k) + " refers to shape " +
