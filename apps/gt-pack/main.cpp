@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   spec.summary = "Generate a random packing of spheres in a periodic cell, or import one (-i list.csv | -i file.data)";
   spec.min_inputs = 0;
   spec.max_inputs = 1;
-  spec.params.integer("count", 6400, "", "number of spheres (random packing)", Range::closed(1, 1e9))
+  spec.params.integer("count", 6400, "", "number of spheres (random packing)", Range::positive(1e9))
       .real("solid_fraction", 0.3, "1", "solid fraction of the random packing (random placement saturates near 0.38)",
             Range::open(0, 1))
       .real("diameter_min", 0.075e-3, "m", "smallest diameter (paper: 0.075 mm)", Range::positive())

@@ -33,7 +33,7 @@ TEST(ManifestErrors, RunDirLeavingTheTree) {
 
 TEST(ManifestErrors, ParameterOutsideItsRange) {
   expect_refused(k_header + "  a:\n    program: gt-fake-stage\n    outputs: [a.txt]\n    params: {sleep_ms: -1}\n",
-                 "7:25", {"stages.a.params", "sleep_ms", "must not be negative"});
+                 "7:24", {"stages.a.params", "sleep_ms", "must not be negative"});
 }
 
 TEST(ManifestErrors, EmptyFile) { expect_refused("", "1:1", {"manifest is empty"}); }

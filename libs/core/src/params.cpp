@@ -177,11 +177,18 @@ void check_range(const ParamSpec& spec, double value, const std::string& where) 
   if (spec.range.contains(value)) return;
   const Range& r = spec.range;
   const std::string unit = spec.unit.empty() || spec.unit == "1" ? "" : " " + spec.unit;
+  const bool integer = spec.type == ParamType::integer;
+  auto number = [&](double v) {
+    const bool whole = v == std::floor(v) && std::abs(v) < (integer ? 9e15 : 1e6);
+    return whole ? std::to_string(static_cast<std::int64_t>(v)) : format_real(v);
+  };
+  const std::string at_most = std::isinf(r.max) ? "" : std::string(r.max_open ? " and below " : " and at most ") + number(r.max) + unit;
   std::string rule;
-  if (r.min == 0 && r.min_open && std::isinf(r.max)) rule = "must be positive";
-  else if (r.min == 0 && !r.min_open && std::isinf(r.max)) rule = "must not be negative";
-  else if (std::isinf(r.max)) rule = std::string("must be ") + (r.min_open ? "above " : "at least ") + format_real(r.min) + unit;
-  else rule = "must lie in " + r.text() + unit;
+  if (r.min == 0 && r.min_open) rule = "must be positive" + at_most;
+  else if (r.min == 0 && !r.min_open) rule = "must not be negative" + at_most;
+  else if (std::isinf(r.max)) rule = std::string("must be ") + (r.min_open ? "above " : "at least ") + number(r.min) + unit;
+  else rule = "must lie in " + std::string(r.min_open ? "(" : "[") + number(r.min) + ", " + number(r.max) +
+              (r.max_open ? ")" : "]") + unit;
   throw bad_input(where + ": key '" + spec.name + "': " + rule + ", found " +
                   (spec.type == ParamType::integer ? std::to_string(static_cast<std::int64_t>(value)) : format_real(value)));
 }
