@@ -49,13 +49,14 @@ int main(int argc, char** argv) {
       .string("marker_dir", "", "folder for start/end marker files (\"\": none)");
   return graintrace::run_app(argc, argv, spec, [](graintrace::AppContext& context) {
     const auto& params = context.params;
-    write_marker(params.string("marker_dir"), context.output, ".start");
     std::string content = "value: " + std::to_string(params.real("value")) + "\n";
     for (const auto& input : context.inputs) content += "input:\n" + read_all(input);
     graintrace::io::AtomicOutput output(context.output);  // as every real stage writes
     const auto& temp = output.temp_path();
     std::ofstream out(temp, std::ios::binary);
     out << content.substr(0, content.size() / 2) << std::flush;
+    // "Started" means half written: a test that kills the stage now finds its temporary.
+    write_marker(params.string("marker_dir"), context.output, ".start");
     std::this_thread::sleep_for(std::chrono::milliseconds(params.integer("sleep_ms")));
     if (params.boolean("fail")) throw graintrace::numerical_failure("asked to fail (fail: true)");
     out << content.substr(content.size() / 2);

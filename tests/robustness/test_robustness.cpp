@@ -131,7 +131,7 @@ TEST(BadValues, RangesAreCheckedByCheckBeforeAnythingRuns) {
   ASSERT_EQ(run("gt-pack --log-level error --set count=40 -o p.h5").exit_code, 0);
   expect_one_line(run("gt-pack --check --set count=-1 -o x.h5"), 2, {"count", "-1"});
   expect_one_line(run("gt-compact --check -i p.h5 --set shear_modulus=0 -o x.h5"), 2, {"shear_modulus", "found 0"});
-  expect_one_line(run("gt-triax --check -i p.h5 --set final_strain=2 -o x.h5"), 2, {"final_strain", "must lie in (0, 1)"});
+  expect_one_line(run("gt-triax --check -i p.h5 --set final_strain=2 -o x.h5"), 2, {"final_strain", "below 1"});
   expect_one_line(run("gt-triax --check -i p.h5 --set target_pressure=1e300 -o x.h5"), 2, {"target_pressure", "1e+300"});
   expect_one_line(run("gt-triax --check -i p.h5 --set inertial_number=1e300 -o x.h5"), 2, {"inertial_number"});
   expect_one_line(run("gt-triax --check -i p.h5 --set shear_modulus=1e300 -o x.h5"), 2, {"shear_modulus"});
