@@ -15,6 +15,9 @@ description: >
   eps11 (negative in compression); in the analysis outputs (journal, kinematics, graph) every
   reference_strain, elapsed_strain and interval edge is s = -eps11 (compression positive, as
   the paper plots), and a dataset named `strain` says in its description which it holds.
+  dimensionless numbers, "" for identifiers and flags). No float dataset holds NaN or
+  infinity unless its rule says `nonfinite: true` (a statistic of an empty set, raw kernel
+  state): writers refuse such a file (exit 3) and readers reject it (exit 2).
 dimensions: {}
 groups:
   /:

@@ -59,10 +59,10 @@ datasets:
   /chi/rattlers: {dtype: int64, shape: [G], unit: ""}
   /chi/count: {dtype: int64, shape: [G, D], unit: ""}
   /chi/degenerate: {dtype: int64, shape: [G, D], unit: ""}
-  /chi/mean: {dtype: float64, shape: [G, D], unit: "1"}
-  /chi/standard_deviation: {dtype: float64, shape: [G, D], unit: "1"}
-  /chi/min: {dtype: float64, shape: [G, D], unit: "1"}
-  /chi/max: {dtype: float64, shape: [G, D], unit: "1"}
+  /chi/mean: {dtype: float64, shape: [G, D], unit: "1", nonfinite: true}
+  /chi/standard_deviation: {dtype: float64, shape: [G, D], unit: "1", nonfinite: true}
+  /chi/min: {dtype: float64, shape: [G, D], unit: "1", nonfinite: true}
+  /chi/max: {dtype: float64, shape: [G, D], unit: "1", nonfinite: true}
   /chi/multiple_images: {dtype: int64, shape: [G, D], unit: "", description: "pairs whose shortest paths reach more than one image of Q"}
   /chi/cell_limited: {dtype: uint8, shape: [G, D], unit: "", description: "1: d x mean_branch_length > half_cell_width"}
   /chi/mean_branch_length: {dtype: float64, shape: [G], unit: m, description: "mean |branch| over the network's pairs at a"}
@@ -73,7 +73,7 @@ datasets:
   /force_chains/snapshot: {dtype: string, shape: [L], unit: ""}
   /force_chains/strain: {dtype: float64, shape: [L], unit: "1", description: "eps11 of the later snapshot"}
   /force_chains/elapsed_strain: {dtype: float64, shape: [L], unit: "1", description: "s_later - s_reference"}
-  /force_chains/rho: {dtype: float64, shape: [L], unit: "1"}
+  /force_chains/rho: {dtype: float64, shape: [L], unit: "1", nonfinite: true}
   /force_chains/reference_chains: {dtype: int64, shape: [L], unit: ""}
   /force_chains/later_chains: {dtype: int64, shape: [L], unit: ""}
   /force_chains/shared_chains: {dtype: int64, shape: [L], unit: ""}

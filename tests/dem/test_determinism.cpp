@@ -21,8 +21,9 @@ struct Outcome {
   std::vector<ContactEvent> events;
 };
 
-Outcome run(int threads, bool vector_kernel = true) {
+Outcome run(int threads, bool vector_kernel = true, const std::string& model = "hertz_mindlin") {
   RandomGasOptions gas;
+  gas.model = model;
   gas.count = 1100;
   gas.seed = 11;
   gas.solid_fraction = 0.35;
@@ -82,5 +83,10 @@ void expect_bit_identical(const Outcome& one, const Outcome& two) {
 
 TEST(Determinism, OneAndTwoThreadsBitIdentical) { expect_bit_identical(run(1), run(2)); }
 
-// The 2-lane SIMD force path and the scalar path give the same bits (hertz_mindlin_x2.hpp).
+// The jager model (scalar only, a leg stack per contact) is thread-count independent too.
+TEST(Determinism, JagerOneAndTwoThreadsBitIdentical) {
+  expect_bit_identical(run(1, true, "jager"), run(2, true, "jager"));
+}
+
+// The 2-lane SIMD force path and the scalar path give the same bits (one evaluate over the number type).
 TEST(Determinism, VectorAndScalarForcePathsBitIdentical) { expect_bit_identical(run(1, true), run(1, false)); }

@@ -2,6 +2,7 @@
 #include "sample_state.hpp"
 
 #include <gtest/gtest.h>
+#include <graintrace_test/scratch.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -16,11 +17,7 @@
 using namespace graintrace;
 
 namespace {
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "gt_io_test";
-  std::filesystem::create_directories(dir);
-  return dir / name;
-}
+using graintrace::test::scratch;
 
 io::ParticleData sample_particles() {
   io::ParticleData p;

@@ -2,6 +2,7 @@
 #include "sample_state.hpp"
 
 #include <gtest/gtest.h>
+#include <graintrace_test/scratch.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -16,11 +17,7 @@
 using namespace graintrace;
 
 namespace {
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "gt_schema_test";
-  std::filesystem::create_directories(dir);
-  return dir / name;
-}
+using graintrace::test::scratch;
 
 // Writes a packing, letting `tamper` change the root before provenance is added.
 std::string write_packing(const std::string& name, const std::function<void(const io::Group&, io::ParticleData&)>& tamper,

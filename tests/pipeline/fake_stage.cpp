@@ -44,18 +44,19 @@ int main(int argc, char** argv) {
   spec.summary = "Test stand-in for a pipeline stage.";
   spec.max_inputs = 8;
   spec.params.real("value", 0.0, "", "number written into the output")
-      .integer("sleep_ms", 0, "ms", "time spent with the output half written")
+      .integer("sleep_ms", 0, "ms", "time spent with the output half written", graintrace::Range::non_negative())
       .boolean("fail", false, "exit with code 3 instead of writing the output")
       .string("marker_dir", "", "folder for start/end marker files (\"\": none)");
   return graintrace::run_app(argc, argv, spec, [](graintrace::AppContext& context) {
     const auto& params = context.params;
-    write_marker(params.string("marker_dir"), context.output, ".start");
     std::string content = "value: " + std::to_string(params.real("value")) + "\n";
     for (const auto& input : context.inputs) content += "input:\n" + read_all(input);
     graintrace::io::AtomicOutput output(context.output);  // as every real stage writes
     const auto& temp = output.temp_path();
     std::ofstream out(temp, std::ios::binary);
     out << content.substr(0, content.size() / 2) << std::flush;
+    // "Started" means half written: a test that kills the stage now finds its temporary.
+    write_marker(params.string("marker_dir"), context.output, ".start");
     std::this_thread::sleep_for(std::chrono::milliseconds(params.integer("sleep_ms")));
     if (params.boolean("fail")) throw graintrace::numerical_failure("asked to fail (fail: true)");
     out << content.substr(content.size() / 2);

@@ -178,7 +178,92 @@ TEST(Programs, KilledTriaxResumesFromItsCheckpointBitForBit) {
                                          "snapshot_strains=[0.0, 0.005]"});
 }
 
+TEST(Programs, KilledJagerTriaxResumesFromItsCheckpointBitForBit) {
+  ASSERT_EQ(run("gt-pack --set count=150 --set solid_fraction=0.45 -o p150j.h5").exit_code, 0);
+  const Result compact = run("gt-compact -i p150j.h5 -o c150j.h5 --threads 1 --set model=jager");
+  ASSERT_EQ(compact.exit_code, 0) << compact.err;
+  const io::File file = io::open_checked((work_dir() / "c150j.h5").string(), {"graintrace.state"});
+  EXPECT_EQ(file.root().open_group("contact_law").string_attribute("model"), "jager");
+  // gt-triax inherits jager from the state (no model given) and resumes bit for bit.
+  expect_resume_bit_for_bit("gt-triax", {"-i", "c150j.h5", "--threads", "1", "--set", "final_strain=0.004", "--set",
+                                         "snapshot_strains=[0.0]"});
+  const io::File out = io::open_checked((work_dir() / "b.h5").string(), {"graintrace.triax"});
+  EXPECT_EQ(out.root().open_group("contact_law").string_attribute("model"), "jager");
+}
+
+// The contact law travels with the state: a later stage inherits it, refuses a different
+// value naming both, and takes it with contact_override (a model change resets the history).
+TEST(Programs, TriaxInheritsTheContactLawAndRefusesASilentChange) {
+  ASSERT_EQ(run("gt-pack --set count=150 --set solid_fraction=0.45 -o p150f.h5").exit_code, 0);
+  ASSERT_EQ(run("gt-compact -i p150f.h5 -o c150f.h5 --threads 1 --set friction=0.3").exit_code, 0);
+  const std::string args = " -i c150f.h5 --threads 1 --set final_strain=0.0005 --set 'snapshot_strains=[0.0]'";
+  ASSERT_EQ(run("gt-triax" + args + " -o t_inherit.h5").exit_code, 0);
+  {
+    const io::File file = io::open_checked((work_dir() / "t_inherit.h5").string(), {"graintrace.triax"});
+    const auto names = file.root().read_strings("contact_law/parameter");
+    const auto values = file.root().read<double>("contact_law/value");
+    const auto at = std::find(names.begin(), names.end(), "friction");
+    ASSERT_NE(at, names.end());
+    EXPECT_EQ(values[static_cast<std::size_t>(at - names.begin())], 0.3);
+  }
+  const Result refused = run("gt-triax" + args + " --set friction=0.6 -o t_refused.h5");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("key 'friction': 0.6 differs from 0.3"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("contact_override"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(work_dir() / "t_refused.h5"));
+  const Result model = run("gt-triax" + args + " --set model=jager -o t_model.h5");
+  EXPECT_EQ(model.exit_code, 2);
+  EXPECT_NE(model.err.find("key 'model': 'jager' differs from the contact model 'hertz_mindlin'"), std::string::npos)
+      << model.err;
+  EXPECT_EQ(run("gt-triax" + args + " --set friction=0.6 --set contact_override=true -o t_override.h5").exit_code, 0);
+  const Result switched = run("gt-triax" + args + " --set model=jager --set contact_override=true -o t_switch.h5");
+  EXPECT_EQ(switched.exit_code, 0) << switched.err;
+  const Result unknown = run("gt-triax" + args + " --set linear_normal_stiffness=1e5 -o t_unknown.h5");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("not a parameter of contact model 'hertz_mindlin'"), std::string::npos) << unknown.err;
+}
+
 TEST(Programs, KilledCompactionResumesFromItsCheckpointBitForBit) {
   ASSERT_EQ(run("gt-pack --set count=150 --set solid_fraction=0.45 -o p150r.h5").exit_code, 0);
   expect_resume_bit_for_bit("gt-compact", {"-i", "p150r.h5", "--threads", "1"});
+}
+
+// Issue 13, classes 4-6 on a real compacted state: every refusal comes before the first step,
+// names the key that causes it, and writes nothing.
+TEST(Programs, TriaxRefusesHopelessLoadingsUpFrontNamingTheKey) {
+  const std::string state = compacted();
+  struct Case {
+    std::string set;
+    std::vector<std::string> needles;
+  };
+  const Case cases[] = {
+      // 5. A step count beyond max_steps is refused with the estimate.
+      {"--set shear_modulus=1e12 --set contact_override=true --set max_steps=1000", {"needs about", "max_steps"}},
+      // 6. Rates that would crush the cell in a step name the rate's key, not the cell size.
+      {"--set inertial_number=1 --set time_step=1e-5 --set force_time_step=true", {"inertial_number", "per step"}},
+      {"--set axial_strain_rate=1000 --set time_step=1e-5 --set force_time_step=true", {"axial_strain_rate", "per step"}},
+      // 6. A material too soft for the pressure names shear_modulus and max_overlap_ratio.
+      {"--set shear_modulus=1e6 --set contact_override=true", {"shear_modulus", "too soft", "max_overlap_ratio"}},
+  };
+  for (const auto& c : cases) {
+    const Result r = run("gt-triax -i " + state + " -o never.h5 " + c.set);
+    EXPECT_EQ(r.exit_code, 2) << c.set << "\n" << r.err;
+    for (const auto& n : c.needles) EXPECT_NE(r.err.find(n), std::string::npos) << c.set << ": '" << n << "' not in " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(work_dir() / "never.h5"));
+}
+
+TEST(Programs, DamagedCheckpointIsNamedAndNoResumeStartsOver) {
+  const std::string args = "gt-triax -i " + compacted() + " --threads 1 --set final_strain=0.0005 -o d.h5";
+  // A checkpoint that is not HDF5 at all, then one whose kernel state was altered.
+  std::ofstream(work_dir() / "d.h5.checkpoint") << "garbage";
+  const Result garbage = run(args);
+  EXPECT_EQ(garbage.exit_code, 2) << garbage.err;
+  for (const char* n : {"d.h5.checkpoint", "damaged checkpoint", "--no-resume"})
+    EXPECT_NE(garbage.err.find(n), std::string::npos) << n << " not in " << garbage.err;
+  EXPECT_FALSE(fs::exists(work_dir() / "d.h5"));
+  const Result fresh = run(args + " --no-resume");
+  EXPECT_EQ(fresh.exit_code, 0) << fresh.err;
+  EXPECT_TRUE(fs::exists(work_dir() / "d.h5"));
 }

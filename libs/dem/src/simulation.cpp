@@ -723,8 +723,9 @@ void Simulation::check_health(bool full_scan) {
       const auto pr = static_cast<std::size_t>(max_overlap_pair_);
       msg << "particles id " << p.id[static_cast<std::size_t>(s.first[pr])] << " and id "
           << p.id[static_cast<std::size_t>(s.second[pr])] << " overlap by " << max_overlap_ratio_
-          << " of the smaller radius (limit " << options_.max_overlap_ratio
-          << "); the time step or loading rate is too large";
+          << " of the smaller radius, above key 'max_overlap_ratio' = " << options_.max_overlap_ratio
+          << ": the material is too soft for the load (key 'shear_modulus'), or the time step or loading rate is "
+             "too large";
     } else {
       msg << "non-finite contact overlap";
     }

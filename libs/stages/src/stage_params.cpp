@@ -5,32 +5,40 @@
 
 #include <map>
 
+#include <spdlog/spdlog.h>
+
 namespace graintrace::stages {
 
+// Ranges are physical bounds, checked wherever parameters are resolved (run, --check, driver);
+// the contact-law ones come from the registry rows.
 void declare_engine_params(ParamTable& table) {
   table.string("model", "hertz_mindlin", "contact model: " + contact::model_names()).inherited();
   for (const contact::LawParam& p : contact::law_parameters()) {
     const std::string name(p.name);
-    const std::string unit = p.unit == "1" ? "1" : std::string(p.unit);
+    const std::string unit(p.unit);
+    const Range range{p.min, p.max, p.min_open, p.max_open};
     switch (p.kind) {
-      case contact::LawParamKind::real: table.real(name, p.default_value, unit, std::string(p.description)); break;
+      case contact::LawParamKind::real:
+        table.real(name, p.default_value, unit, std::string(p.description), range);
+        break;
       case contact::LawParamKind::integer:
-        table.integer(name, static_cast<std::int64_t>(p.default_value), unit, std::string(p.description));
+        table.integer(name, static_cast<std::int64_t>(p.default_value), unit, std::string(p.description), range);
         break;
       case contact::LawParamKind::boolean: table.boolean(name, p.default_value != 0.0, std::string(p.description)); break;
     }
     table.inherited();
   }
   table.boolean("contact_override", false, "accept a contact law that differs from the input's")
-      .real("local_damping", 0.0, "1", "Cundall local damping coefficient (0: off)")
-      .real("time_step", 0.0, "s", "time step (0: safety_factor x the critical step)")
-      .real("safety_factor", 0.3, "1", "time step / critical step when time_step is 0")
+      .real("local_damping", 0.0, "1", "Cundall local damping coefficient (0: off)", Range{0, 1, false, true})
+      .real("time_step", 0.0, "s", "time step (0: safety_factor x the critical step)", Range{0, 1, false, true})
+      .real("safety_factor", 0.3, "1", "time step / critical step when time_step is 0", Range::positive(1))
       .boolean("force_time_step", false, "accept a time_step above the stable limit")
-      .real("skin", 0.2, "1", "Verlet skin as a fraction of the mean radius")
-      .real("max_overlap_ratio", 0.05, "1", "blow-up guard: overlap / smaller radius")
-      .real("strong_force_ratio", 1.0, "1", "a contact is strong above this x the mean normal force")
-      .integer("steps", 1000, "", "fixed mode: steps to run")
-      .real("checkpoint_minutes", 10.0, "min", "wall time between checkpoints (OUTPUT.checkpoint; 0: none)");
+      .real("skin", 0.2, "1", "Verlet skin as a fraction of the mean radius", Range::positive())
+      .real("max_overlap_ratio", 0.05, "1", "blow-up guard: overlap / smaller radius", Range::positive(1))
+      .real("strong_force_ratio", 1.0, "1", "a contact is strong above this x the mean normal force", Range::positive())
+      .integer("steps", 1000, "", "fixed mode: steps to run", Range::non_negative())
+      .real("checkpoint_minutes", 10.0, "min", "wall time between checkpoints (OUTPUT.checkpoint; 0: none)",
+              Range::non_negative());
 }
 
 void apply_contact_law(const Params& params, const std::optional<contact::ContactLaw>& input_law,
@@ -65,6 +73,24 @@ void apply_contact_law(const Params& params, const std::optional<contact::Contac
     }
   }
   system.set_law(contact::make_law(model, values, params.source()));
+}
+
+void seed_contacts(dem::System& system, const std::vector<dem::ContactRecord>& records,
+                   const std::optional<contact::ContactLaw>& input_law) {
+  if (records.empty()) return;
+  if (!input_law || input_law->model == system.law.model) {
+    dem::restore_contacts(system, records);
+    return;
+  }
+  spdlog::warn("contact model changed from {} to {}: the {} contacts of the input start with no tangential history",
+               input_law->model, system.law.model, records.size());
+  const std::size_t width = contact::k_models[contact::find_model(system.law.model)].history_width;
+  std::vector<dem::ContactRecord> fresh = records;
+  for (dem::ContactRecord& r : fresh) {
+    r.history.assign(width, 0.0);
+    r.overlap = 0.0;  // the model sees a first touch
+  }
+  dem::restore_contacts(system, fresh);
 }
 
 dem::SimulationOptions simulation_options(const Params& params, int threads) {

@@ -23,6 +23,11 @@ void declare_engine_params(ParamTable& table);
 /// impossible value or a change of the input's law without contact_override.
 void apply_contact_law(const Params& params, const std::optional<contact::ContactLaw>& input_law,
                        const std::string& input, dem::System& system);
+/// Seed the system's contacts from the scene's records. When the law's model differs from the
+/// one the file was made with (contact_override), the records' history cannot be carried over:
+/// the contacts start as first touches of the new model (logged).
+void seed_contacts(dem::System& system, const std::vector<dem::ContactRecord>& records,
+                   const std::optional<contact::ContactLaw>& input_law);
 /// Kernel options from the parameters; `threads` from the command line.
 [[nodiscard]] dem::SimulationOptions simulation_options(const Params& params, int threads);
 
