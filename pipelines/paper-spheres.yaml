@@ -1,7 +1,8 @@
 # The paper's sphere assembly (Kuhn, contact transience): 6400 spheres, 0.075-0.28 mm,
 # D50 0.165 mm, compacted isotropically to 100 kPa, then compressed triaxially at constant
-# p = 100 kPa to 46 % axial strain at inertial number 3e-4, Hertz-Mindlin, mu 0.6,
-# G 29 GPa, nu 0.15. Expect hours on 2 cores; resume by running the same command again.
+# p = 100 kPa to 46 % axial strain at inertial number 3e-4, Hertz-Mindlin contacts with the
+# full Cattaneo-Mindlin history (model jager, as the paper ran), mu 0.6, G 29 GPa, nu 0.15;
+# gt-triax inherits the contact law from the compacted state. Expect hours on 2 cores; resume by running the same command again.
 pipeline: paper-spheres
 run_dir: runs/paper-spheres
 stages:
@@ -21,6 +22,7 @@ stages:
     outputs: [compacted.h5]
     params:
       target_pressure: 1.0e5
+      model: jager
       friction: 0.6
   triax:
     program: gt-triax
@@ -30,7 +32,6 @@ stages:
       target_pressure: 1.0e5
       inertial_number: 3.0e-4
       final_strain: 0.46
-      friction: 0.6
   journal:
     program: gt-journal
     inputs: [triax]

@@ -648,7 +648,7 @@ void Simulation::gather_kick(double half_dt) {
       double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
       double stiffness = 0.0;
       for (std::int32_t k = first_begin[b]; k < first_begin[b + 1]; ++k) {
-        stiffness += kn[k];
+        if (body_damping) stiffness += kn[k];
         fx -= force[k].x();
         fy -= force[k].y();
         fz -= force[k].z();
@@ -658,7 +658,7 @@ void Simulation::gather_kick(double half_dt) {
       }
       for (std::int32_t k = second_begin[b]; k < second_begin[b + 1]; ++k) {
         const std::int32_t pr = second_pairs[k];
-        stiffness += kn[pr];
+        if (body_damping) stiffness += kn[pr];
         fx += force[pr].x();
         fy += force[pr].y();
         fz += force[pr].z();
