@@ -1,5 +1,5 @@
 // HDF5 layer: packing and state round trips, extendible tables, atomic outputs.
-#include "sample_state.hpp"
+#include <graintrace_test/sample_state.hpp>
 
 #include <gtest/gtest.h>
 #include <graintrace_test/scratch.hpp>

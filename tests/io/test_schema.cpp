@@ -1,5 +1,5 @@
 // Schema checks: each mismatch gives one error naming file, dataset or attribute, found and expected.
-#include "sample_state.hpp"
+#include <graintrace_test/sample_state.hpp>
 
 #include <gtest/gtest.h>
 #include <graintrace_test/scratch.hpp>

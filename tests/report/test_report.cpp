@@ -2,6 +2,7 @@
 // section present, numbers in the page equal those worked out from the fixture, missing
 // inputs named, figures (SVG, PNG, CSV) written, no temporaries left, bad inputs refused.
 #include <gtest/gtest.h>
+#include <graintrace_test/sample_state.hpp>
 
 #include <cmath>
 
@@ -189,6 +190,7 @@ void write_compacted_input(const std::string& name) {
         sim.set_attribute("time", 0.5);
         sim.set_attribute("stage", std::string("compact"));
         sim.set_attribute("contact_model", std::string("hertz_mindlin"));
+        graintrace::io::testing::write_sample_contact_law(root, 0);
       },
       {{"C", 0}}, "friction: 0.6\nshear_modulus: 29000000000\n");
 }

@@ -493,17 +493,19 @@ void Simulation::force_loop(double increment_dt) {
                                                                         l(2, 0) * b.x + l(2, 1) * b.y + l(2, 2) * b.z});
       }
       const contact::PairKinematics<T> kin = contact::make_pair_kinematics(in, increment_dt);
-      History h;
-      const double* rows[W];
-      double* out_rows[W];
-      for (int q = 0; q < W; ++q) {
-        rows[q] = history + pr[q] * k_width;
-        out_rows[q] = history + pr[q] * k_width;
+      // One lane works on the stored record in place; W lanes on a transposed copy.
+      History lanes_record;
+      History* record = &lanes_record;
+      double* rows[W];
+      for (int q = 0; q < W; ++q) rows[q] = history + pr[q] * k_width;
+      if constexpr (W == 1) {
+        record = reinterpret_cast<History*>(rows[0]);
+      } else {
+        simd::gather_records(reinterpret_cast<T*>(record), rows, k_width);
       }
-      simd::gather_records(reinterpret_cast<T*>(&h), rows, k_width);
-      contact::ModelOutput<T> out = Model::evaluate(constants, kin, h);
+      contact::ModelOutput<T> out = Model::evaluate(constants, kin, *record);
       const T damping_work = contact::ViscousDamping::apply(damping, kin, out);
-      simd::scatter_records(reinterpret_cast<const T*>(&h), out_rows, k_width, lanes);
+      if constexpr (W > 1) simd::scatter_records(reinterpret_cast<const T*>(record), rows, k_width, lanes);
 
       const simd::V3<T> n_cross_f = simd::cross(kin.normal, out.force);
       const simd::V3<T> tf = simd::scale(-(in.radius_first - 0.5 * kin.overlap), n_cross_f);

@@ -116,17 +116,6 @@ std::string yaml_flow(const YAML::Node& node) {
   return out.c_str();
 }
 
-// The value of a resolved parameter of `input`, or "" when not recorded.
-std::string parameter(const InputFile* input, const std::string& key) {
-  if (input == nullptr || !input->has_provenance) return "";
-  try {
-    const YAML::Node node = YAML::Load(input->provenance.parameters);
-    if (node.IsMap() && node[key]) return yaml_flow(node[key]);
-  } catch (const YAML::Exception&) {
-  }
-  return "";
-}
-
 // Linear interpolation of y at x in log(x) between bracketing points; NaN outside.
 double interpolate_log(const std::vector<double>& x, const std::vector<double>& y, double at) {
   for (std::size_t k = 0; k + 1 < x.size(); ++k) {
@@ -284,7 +273,21 @@ class Builder {
                                                            e[3 * r + 2] * e[3 * r + 2]) * 1e3, 4);
       return text + " mm";
     };
-    const InputFile* params_from = &f;
+    // The contact law the stage ran, as the file records it (/contact_law).
+    std::map<std::string, double> law;
+    {
+      const auto names = root.read_strings("contact_law/parameter");
+      const auto values = root.read<double>("contact_law/value");
+      for (std::size_t k = 0; k < names.size() && k < values.size(); ++k) law[names[k]] = values[k];
+    }
+    auto law_value = [&](const std::string& key) {
+      const auto it = law.find(key);
+      return it == law.end() ? std::string() : format_number(it->second, 6);
+    };
+    std::string law_text = root.open_group("contact_law").string_attribute("model");
+    for (const char* key : {"normal_damping_ratio", "tangential_damping_ratio", "body_damping_ratio", "jager_max_legs"}) {
+      if (law.count(key) != 0 && law.at(key) != 0.0) law_text += ", " + std::string(key) + " " + law_value(key);
+    }
     std::string void_start = "—", p_start = "—", reference = "—", reached = "—";
     const auto sim = root.open_group("simulation");
     if (loading) {
@@ -304,10 +307,10 @@ class Builder {
                              : format_number(*std::min_element(diameter.begin(), diameter.end()) * 1e3, 3) + " – " +
                                    format_number(*std::max_element(diameter.begin(), diameter.end()) * 1e3, 3) + " mm",
             density.empty() ? "—" : format_number(density[0], 5) + " kg/m³",
-            sim.string_attribute("contact_model"),
-            or_dash(parameter(params_from, "friction")),
-            or_dash(parameter(params_from, "shear_modulus")),
-            or_dash(parameter(params_from, "poisson_ratio")),
+            law_text,
+            or_dash(law_value("friction")),
+            or_dash(law_value("shear_modulus")),
+            or_dash(law_value("poisson_ratio")),
             void_start,
             p_start,
             reached,

@@ -171,9 +171,11 @@ struct JagerModel {
                   h.leg_integral_square[k]};
       }
     }
+    /// Write the stack back; slots it no longer uses are zeroed, so a record's bits are its state.
     void store(History<double>& h) const {
+      const int previous = static_cast<int>(h.legs);
       h.legs = size;
-      for (int k = 0; k < k_max_legs; ++k) {
+      for (int k = 0; k < std::max(size, previous); ++k) {
         const bool used = k < size;
         h.leg_depth[k] = used ? leg[k].depth : 0.0;
         h.leg_position[2 * k] = used ? leg[k].p[0] : 0.0;

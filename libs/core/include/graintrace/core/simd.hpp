@@ -139,7 +139,7 @@ template <class T>
 /// rows[q]) and one record of `stride` numbers of type T (lane q of number m = rows[q][m]).
 /// A record over T is any struct made only of T members (static_assert the size at the use).
 template <class T>
-inline void gather_records(T* out, const double* const* rows, std::size_t stride) {
+inline void gather_records(T* out, double* const* rows, std::size_t stride) {
   for (std::size_t m = 0; m < stride; ++m) {
     for (int q = 0; q < width<T>; ++q) set_lane(out[m], q, rows[q][m]);
   }
