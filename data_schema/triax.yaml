@@ -92,7 +92,7 @@ datasets:
   /series/rescale_work: {dtype: float64, shape: [T], unit: J, description: "cumulative: energy the model's own history update removed from the tangential springs (hertz_mindlin's k_t change with the contact radius; 0 for jager)"}
   /series/energy_balance_error: {dtype: float64, shape: [T], unit: J}
   /series/unbalanced_force_ratio: {dtype: float64, shape: [T], unit: "1"}
-  /series/inertial_number: {dtype: float64, shape: [T], unit: "1"}
+  /series/inertial_number: {dtype: float64, shape: [T], unit: "1", description: "the paper's I = |L11 - L33| sqrt(m / (p d)), d = D50 by mass, m the mass of a sphere of diameter d (dem::inertial_number)"}
   /series/sliding_fraction: {dtype: float64, shape: [T], unit: "1"}
   /journal/step: {dtype: int64, shape: [E], unit: ""}
   /journal/strain: {dtype: float64, shape: [E], unit: "1", description: "eps11 at the event"}

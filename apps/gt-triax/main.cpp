@@ -31,22 +31,6 @@ namespace {
 
 constexpr double k_inf = std::numeric_limits<double>::infinity();
 
-/// Mass-median diameter (the paper's D50) of the particles, m.
-double mass_median_diameter(const dem::Particles& p) {
-  std::vector<std::pair<double, double>> sized;  // (diameter, mass)
-  double total = 0;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    sized.emplace_back(2 * p.radius[k], p.mass[k]);
-    total += p.mass[k];
-  }
-  std::sort(sized.begin(), sized.end());
-  double below = 0;
-  for (const auto& [d, m] : sized) {
-    below += m;
-    if (below >= 0.5 * total) return d;
-  }
-  return sized.empty() ? 0.0 : sized.back().first;
-}
 
 }  // namespace
 
@@ -102,12 +86,14 @@ int main(int argc, char** argv) {
     dem::Simulation simulation(system, stages::simulation_options(params, context.threads));
     simulation.refresh();
 
-    const double d50 = mass_median_diameter(system.particles);
-    const double m50 = system.density * std::numbers::pi * d50 * d50 * d50 / 6;
+    const double d50 = dem::mass_median_diameter(system.particles);
     double rate = params.real("axial_strain_rate");
     std::string rate_source = "key 'axial_strain_rate' = " + format_real(rate);
     if (rate == 0) {
-      rate = params.real("inertial_number") / std::sqrt(m50 / (target * d50)) / 1.5;
+      // The paper's I (dem::inertial_number) at the target pressure, with the shear rate
+      // |eps_dot_11 - eps_dot_33| estimated as 1.5 |eps_dot_11| (volume held: eps_dot_33 =
+      // -eps_dot_11 / 2); the series logs I with the cell's actual |L11 - L33|.
+      rate = params.real("inertial_number") / dem::inertial_number(1.0, target, d50, system.density) / 1.5;
       rate_source = fmt::format("key 'inertial_number' = {} (at target_pressure {:.4g} Pa, D50 {:.4g} m)",
                                 format_real(params.real("inertial_number")), target, d50);
     }

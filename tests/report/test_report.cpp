@@ -178,7 +178,7 @@ void write_compacted_input(const std::string& name) {
         p.resize(4);
         for (std::size_t i = 0; i < 4; ++i) {
           p.id[i] = static_cast<std::int64_t>(i);
-          p.radius[i] = 1e-4 * static_cast<double>(i + 1);  // diameters 0.2, 0.4, 0.6, 0.8 mm: median 0.5 mm
+          p.radius[i] = 1e-4 * static_cast<double>(i + 1);  // diameters 0.2, 0.4, 0.6, 0.8 mm
           p.mass[i] = 1e-9;
           p.position[3 * i] = 0.001 * static_cast<double>(i);
         }
@@ -262,8 +262,9 @@ TEST_F(GtReport, FullReportHasEverySectionAndTheFixtureNumbers) {
   EXPECT_TRUE(contains(md, "first: 7 hops at 0a"));
   EXPECT_TRUE(contains(md, "Dominant chains at 0a (−ε11 = 6 %)"));  // reference_strain is s = −ε11
   EXPECT_TRUE(contains(md, "| 0b | 0.001 | 0.55 | 3 / 5 | < 0.6 |"));
-  // Scene from compacted.h5: 4 particles, median diameter 0.5 mm, recorded parameters.
-  EXPECT_TRUE(contains(md, "| median diameter D50 (2 × radius, by number) | 0.5 mm |"));
+  // Scene from compacted.h5: 4 particles of equal mass, D50 by mass 0.4 mm (half the mass is in
+  // the diameters 0.2 and 0.4 mm), the contact law the file records.
+  EXPECT_TRUE(contains(md, "| median diameter D50 (by mass, as the paper's) | 0.4 mm |"));
   EXPECT_TRUE(contains(md, "| friction coefficient μ (parameter friction) | 0.6 |"));
   // Single-contact tracks do not exist yet, and the report says so.
   EXPECT_TRUE(contains(md, "**Figs. 5–6 counterparts: not available**"));

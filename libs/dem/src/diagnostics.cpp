@@ -1,5 +1,6 @@
 // Diagnostics of a System (see diagnostics.hpp).
 #include <graintrace/contact/registry.hpp>
+#include <graintrace/core/median.hpp>
 #include <graintrace/dem/diagnostics.hpp>
 #include <graintrace/geom/shape.hpp>
 
@@ -82,6 +83,18 @@ std::vector<std::uint8_t> find_rattlers(const System& system, int min_contacts) 
   return rattler;
 }
 
+double mass_median_diameter(const Particles& particles) {
+  std::vector<double> diameters(particles.size());
+  for (std::size_t b = 0; b < particles.size(); ++b) diameters[b] = 2.0 * particles.radius[b];
+  return weighted_median(diameters, particles.mass);
+}
+
+double inertial_number(double shear_rate, double pressure, double d50, double density) {
+  if (!(pressure > 0.0) || !(d50 > 0.0)) return 0.0;
+  const double mass = geom::sphere_mass(0.5 * d50, density);
+  return shear_rate * std::sqrt(mass / (pressure * d50));
+}
+
 Diagnostics compute_diagnostics(const System& system, const DiagnosticsOptions& options) {
   Diagnostics d;
   const Particles& p = system.particles;
@@ -96,12 +109,10 @@ Diagnostics compute_diagnostics(const System& system, const DiagnosticsOptions& 
   d.pressure = d.stress.trace() / 3.0;
   d.deviator_stress = d.stress(0, 0) - 0.5 * (d.stress(1, 1) + d.stress(2, 2));
 
-  std::vector<double> diameters(n);
   for (std::size_t b = 0; b < n; ++b) {
     d.solid_volume += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[b], 3);
     d.translational_kinetic_energy += 0.5 * p.mass[b] * p.velocity[b].squaredNorm();
     d.rotational_kinetic_energy += 0.5 * p.inertia[b] * p.angular_velocity[b].squaredNorm();
-    diameters[b] = 2.0 * p.radius[b];
   }
   d.solid_fraction = d.solid_volume / d.volume;
   d.void_ratio = (d.volume - d.solid_volume) / d.solid_volume;
@@ -155,12 +166,9 @@ Diagnostics compute_diagnostics(const System& system, const DiagnosticsOptions& 
   d.kinetic_to_elastic = elastic > 0.0 ? kinetic / elastic : 0.0;
 
   if (n > 0) {
-    std::nth_element(diameters.begin(), diameters.begin() + static_cast<std::ptrdiff_t>(n / 2), diameters.end());
-    d.median_diameter = diameters[n / 2];
-    const double mass = geom::sphere_mass(0.5 * d.median_diameter, system.density);
+    d.median_diameter = mass_median_diameter(p);
     const Mat3& l = system.cell.velocity_gradient();
-    const double shear_rate = std::abs(l(0, 0) - l(2, 2));
-    d.inertial_number = d.pressure > 0.0 ? shear_rate * std::sqrt(mass / (d.pressure * d.median_diameter)) : 0.0;
+    d.inertial_number = inertial_number(std::abs(l(0, 0) - l(2, 2)), d.pressure, d.median_diameter, system.density);
   }
   return d;
 }

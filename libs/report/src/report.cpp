@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+
+#include <graintrace/core/median.hpp>
 #include <optional>
 
 #include "graintrace/core/error.hpp"
@@ -100,13 +102,6 @@ std::vector<std::size_t> spread(std::size_t count, std::size_t most) {
     if (out.empty() || out.back() != index) out.push_back(index);
   }
   return out;
-}
-
-double median_of(std::vector<double> v) {
-  if (v.empty()) return k_nan;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 std::string yaml_flow(const YAML::Node& node) {
@@ -258,6 +253,7 @@ class Builder {
   std::vector<std::string> scene_column(const InputFile& f, bool loading) const {
     const io::Group root = f.root();
     const auto radius = root.read<double>("particles/all/radius");
+    const auto mass = root.read<double>("particles/all/mass");
     std::vector<double> diameter;
     for (double r : radius) diameter.push_back(2 * r);
     const auto names = root.read_strings("shapes/name");
@@ -302,7 +298,7 @@ class Builder {
     auto or_dash = [](const std::string& v) { return v.empty() ? std::string("not recorded") : v; };
     return {format_count(static_cast<long long>(radius.size())),
             shapes,
-            format_number(median_of(diameter) * 1e3, 4) + " mm",
+            format_number(weighted_median(diameter, mass) * 1e3, 4) + " mm",
             diameter.empty() ? "—"
                              : format_number(*std::min_element(diameter.begin(), diameter.end()) * 1e3, 3) + " – " +
                                    format_number(*std::max_element(diameter.begin(), diameter.end()) * 1e3, 3) + " mm",
@@ -330,7 +326,7 @@ class Builder {
     }
     const std::vector<std::string> rows = {"particles",
                                            "shapes",
-                                           "median diameter D50 (2 × radius, by number)",
+                                           "median diameter D50 (by mass, as the paper's)",
                                            "diameter range",
                                            "solid density",
                                            "contact model",

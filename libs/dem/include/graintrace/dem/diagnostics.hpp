@@ -48,10 +48,17 @@ struct Diagnostics {
   double mean_unbalanced_force = 0.0;       ///< mean |net force| over non-rattlers, N
   double mean_contact_force = 0.0;          ///< mean |f| over touching contacts, N
   double unbalanced_force_ratio = 0.0;      ///< mean_unbalanced_force / mean_contact_force, 1
-  double median_diameter = 0.0;             ///< D50, m
-  double inertial_number = 0.0;             ///< I = |L11 - L33| sqrt(m / (p d)), d = D50 (paper), 1
+  double median_diameter = 0.0;             ///< D50 by mass (mass_median_diameter), m
+  double inertial_number = 0.0;             ///< I of inertial_number() with the cell's |L11 - L33|, 1
   double kinetic_to_elastic = 0.0;          ///< kinetic / elastic energy, 1
 };
+
+/// The paper's D50: the mass-median diameter (soil mechanics grades by mass), m.
+[[nodiscard]] double mass_median_diameter(const Particles& particles);
+/// The paper's inertial number I = gamma_dot sqrt(m / (p d)) (DESIGN.md §3), defined once for the
+/// target, the series and the report: d = D50 by mass, m the mass of a sphere of diameter d at
+/// `density`, gamma_dot the shear rate |eps_dot_11 - eps_dot_33| (1/s), p the mean stress (Pa).
+[[nodiscard]] double inertial_number(double shear_rate, double pressure, double d50, double density);
 
 [[nodiscard]] Diagnostics compute_diagnostics(const System& system, const DiagnosticsOptions& options = {});
 /// Elastic energy stored in all contacts, by the system's contact model, J.
