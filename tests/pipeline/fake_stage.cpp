@@ -3,7 +3,8 @@
 // same folder, then rename), after sleeping `sleep_ms` with the temporary half written so a
 // test can kill it midway. `fail` makes it exit 3; `marker_dir` receives
 // <stage folder>.start / .end files holding the pid and a monotonic time in ns, so a test
-// can show two stages overlapped.
+// can show two stages overlapped; `side_file` names a second file it writes beside its output
+// (as gt-xdmf writes triax.xdmf.h5 beside triax.xdmf).
 #include <unistd.h>
 
 #include <chrono>
@@ -46,7 +47,8 @@ int main(int argc, char** argv) {
   spec.params.real("value", 0.0, "", "number written into the output")
       .integer("sleep_ms", 0, "ms", "time spent with the output half written", graintrace::Range::non_negative())
       .boolean("fail", false, "exit with code 3 instead of writing the output")
-      .string("marker_dir", "", "folder for start/end marker files (\"\": none)");
+      .string("marker_dir", "", "folder for start/end marker files (\"\": none)")
+      .string("side_file", "", "name of a side file written beside the output (\"\": none)");
   return graintrace::run_app(argc, argv, spec, [](graintrace::AppContext& context) {
     const auto& params = context.params;
     std::string content = "value: " + std::to_string(params.real("value")) + "\n";
@@ -63,6 +65,11 @@ int main(int argc, char** argv) {
     out.close();
     if (!out) throw graintrace::io_failure(temp.string() + ": write failed");
     output.commit();
+    if (!params.string("side_file").empty()) {
+      graintrace::io::AtomicOutput side(context.output.parent_path() / params.string("side_file"));
+      std::ofstream(side.temp_path(), std::ios::binary) << "side of " << content;
+      side.commit();
+    }
     write_marker(params.string("marker_dir"), context.output, ".end");
   });
 }

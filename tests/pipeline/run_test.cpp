@@ -100,6 +100,25 @@ TEST(Run, ExplainSaysWhy) {
   EXPECT_FALSE(line_with(chain.gt({"--explain", "--force", "--only", "d"}).output, "d: will run: forced").empty());
 }
 
+// Issue 13 §7: every file a stage writes is an output the driver tracks, side files included.
+TEST(Run, DeletedOrChangedSideFileRerunsItsStage) {
+  Chain chain;
+  std::string text = chain_manifest();
+  text.replace(text.find("params: {value: 4}"), std::string("params: {value: 4}").size(),
+               "params: {value: 4, side_file: d.side}");
+  chain.box.write("manifest.yaml", text);
+  ASSERT_EQ(chain.ran().size(), 4u);
+  ASSERT_TRUE(std::filesystem::exists(chain.box.path("run/d/d.side")));
+  EXPECT_EQ(chain.ran(), Names{});
+  std::filesystem::remove(chain.box.path("run/d/d.side"));
+  const auto explain = chain.gt({"--explain"});
+  EXPECT_FALSE(line_with(explain.output, "d: will run: output d.side missing").empty()) << explain.output;
+  EXPECT_EQ(chain.ran(), Names{"d"});
+  chain.box.write("run/d/d.side", "edited by hand\n");
+  EXPECT_FALSE(line_with(chain.gt({"--explain"}).output, "d: will run: output d.side changed").empty());
+  EXPECT_EQ(chain.ran(), Names{"d"});
+}
+
 TEST(Run, ProgramChangeReruns) {
   Sandbox box;
   std::filesystem::copy_file(bin_program("gt-fake-stage"), box.path("my-stage"));
