@@ -20,15 +20,16 @@ int main(int argc, char** argv) {
   spec.params
       .string_list("chi_snapshots", {}, "snapshot pairs for chi, as keys <k> or names <k>a (overrides chi_strains)")
       .real_list("chi_strains", d.chi_strains, "1", "-eps11 of the chi pairs: the pair whose a is nearest each (paper: 0, 0.06)")
-      .integer("max_distance", d.max_distance, "", "chi at hop distances 1..max_distance (paper: 8)")
+      .integer("max_distance", d.max_distance, "", "chi at hop distances 1..max_distance (paper: 8)", Range::closed(1, 1000))
       .integer("rattler_min_contacts", static_cast<std::int64_t>(d.rattler_min_contacts), "",
-               "particles with fewer contacts (iterated) are rattlers, left out of the graph")
+               "particles with fewer contacts (iterated) are rattlers, left out of the graph",
+               Range::non_negative())
       .boolean("force_chains", d.force_chains, "compute the force-chain persistence (Fig. 10)")
       .string("chain_reference", "", "reference snapshot of the force chains; empty: the 'a' snapshot nearest chain_reference_strain")
-      .real("chain_reference_strain", d.chain_reference_strain, "1", "-eps11 of the chain reference (paper: 0.06)")
+      .real("chain_reference_strain", d.chain_reference_strain, "1", "-eps11 of the chain reference (paper: 0.06)", Range::closed(0, 1))
       .string_list("chain_snapshots", {}, "later snapshots compared with the reference; empty: all after it")
-      .integer("chain_hop_distance", d.chains.hop_distance, "", "hop distance A_PQ of chain candidates (paper: 6)")
-      .real("chain_top_fraction", d.chains.top_fraction, "1", "share of candidates kept as dominant chains (paper: 0.1)")
+      .integer("chain_hop_distance", d.chains.hop_distance, "", "hop distance A_PQ of chain candidates (paper: 6)", Range::closed(1, 1000))
+      .real("chain_top_fraction", d.chains.top_fraction, "1", "share of candidates kept as dominant chains (paper: 0.1)", Range{0, 1, true, false})
       .string("chain_hop_count", "hop_distance",
               "numerator of the chain intensity: hop_distance (the paper's A_PQ / F_PQ) or weighted_path");
   return run_app(argc, argv, spec, [](AppContext& context) {

@@ -19,22 +19,24 @@ int main(int argc, char** argv) {
   spec.max_inputs = 1;
   spec.params.boolean("collision_filter", d.collision_filter, "remove collisional (rattler) contacts, as the paper does")
       .integer("collision_max_contacts_at_creation", d.collision_max_contacts_at_creation, "",
-               "filter: a particle with at most this many contacts just after the creation ...")
+               "filter: a particle with at most this many contacts just after the creation ...", Range::non_negative())
       .integer("collision_max_contacts_at_parting", d.collision_max_contacts_at_parting, "",
-               "... and at most this many just after the parting makes the contact collisional")
-      .real("rate_interval", d.rate_interval, "1", "width of the rate intervals in -eps11 (used when rate_edges is empty)")
+               "... and at most this many just after the parting makes the contact collisional", Range::non_negative())
+      .real("rate_interval", d.rate_interval, "1", "width of the rate intervals in -eps11 (used when rate_edges is empty)",
+           Range::positive(1))
       .real_list("rate_edges", {}, "1", "explicit increasing rate-interval edges in -eps11 (overrides rate_interval)")
       .real("rate_tail_merge_fraction", d.rate_tail_merge_fraction, "1",
-            "a last interval clipped by the end of loading to less than this fraction of its width joins the one before")
+            "a last interval clipped by the end of loading to less than this fraction of its width joins the one before",
+            Range{0, 1, false, true})
       .real("strong_reference_strain", d.strong_reference_strain, "1",
-            "-eps11 at which the strong subset is taken (paper: 0.01)")
+            "-eps11 at which the strong subset is taken (paper: 0.01)", Range::closed(0, 1))
       .real_list("strong_elapsed", d.strong_elapsed, "1", "elapsed strains d eps11 of the persistence curve (Fig. 8)")
       .boolean("strong_by_pair", d.strong_by_pair, "strong state of the particle pair (sphere-clusters, as the paper)")
-      .real("longevity_histogram_min", d.longevity_histogram_min, "1", "lower edge of the longevity histogram, |d eps11|")
-      .real("longevity_histogram_max", d.longevity_histogram_max, "1", "upper edge of the longevity histogram, |d eps11|")
+      .real("longevity_histogram_min", d.longevity_histogram_min, "1", "lower edge of the longevity histogram, |d eps11|", Range::positive())
+      .real("longevity_histogram_max", d.longevity_histogram_max, "1", "upper edge of the longevity histogram, |d eps11|", Range::positive())
       .integer("longevity_bins_per_decade", static_cast<std::int64_t>(d.longevity_bins_per_decade), "",
-               "logarithmic longevity bins per decade")
-      .integer("chunk_rows", 65536, "", "journal rows read per block");
+               "logarithmic longevity bins per decade", Range::closed(1, 1000))
+      .integer("chunk_rows", 65536, "", "journal rows read per block", Range::closed(1, 1e9));
   return run_app(argc, argv, spec, [](AppContext& context) {
     const auto start = std::chrono::steady_clock::now();
     const Params& p = context.params;

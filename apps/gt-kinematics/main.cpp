@@ -17,14 +17,15 @@ int main(int argc, char** argv) {
   spec.summary = "Contact motions over snapshot pairs: Table 1 statistics and Fig. 7 (-i triax.h5 -o kinematics.h5)";
   spec.min_inputs = 1;
   spec.max_inputs = 1;
-  spec.params.real("latitude_min", d.latitude_min_deg, "deg", "temperate zone, lower latitude (paper: 20)")
-      .real("latitude_max", d.latitude_max_deg, "deg", "temperate zone, upper latitude (paper: 70)")
+  spec.params.real("latitude_min", d.latitude_min_deg, "deg", "temperate zone, lower latitude (paper: 20)", Range::closed(0, 90))
+      .real("latitude_max", d.latitude_max_deg, "deg", "temperate zone, upper latitude (paper: 70)", Range::closed(0, 90))
       .boolean("temperate_filter", d.temperate_filter, "keep only contacts in the temperate zone")
-      .real("small_strain_limit", 1e-4, "1", "-eps11 of a below which a pair is a small-strain pair (paper: 0.01 %)")
+      .real("small_strain_limit", 1e-4, "1", "-eps11 of a below which a pair is a small-strain pair (paper: 0.01 %)",
+            Range::positive(1))
       .real("histogram_min", d.histogram_min, "1", "xi1 histogram, lower edge (normalised by |du_ideal,t|)")
       .real("histogram_max", d.histogram_max, "1", "xi1 histogram, upper edge")
-      .integer("histogram_bins", static_cast<std::int64_t>(d.histogram_bins), "", "xi1 histogram bins")
-      .integer("max_scatter_points", 5000, "", "(xi1, xi2) points of du_centers,t kept per pair (Fig. 7a)")
+      .integer("histogram_bins", static_cast<std::int64_t>(d.histogram_bins), "", "xi1 histogram bins", Range::closed(1, 1e6))
+      .integer("max_scatter_points", 5000, "", "(xi1, xi2) points of du_centers,t kept per pair (Fig. 7a)", Range::non_negative())
       .string("rolling_convention", "geometric", "sign of Eq. 6's rotation term: geometric (libs/analysis default) or as_printed")
       .string_list("pairs", {}, "pair keys <k> to analyse (snapshots <k>a, <k>b); empty: all");
   return run_app(argc, argv, spec, [](AppContext& context) {

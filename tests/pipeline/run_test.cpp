@@ -172,7 +172,7 @@ TEST(Run, PrintedCommandLineRerunsTheStageByHand) {
   std::getline(std::istringstream(result.output.substr(result.output.find('\n', first) + 1)) >> std::ws, command);
   EXPECT_NE(command.find(" -i seed.txt -o run/a/a.txt --params run/a/params.yaml --log-file run/a/stage.log --fingerprint "),
             std::string::npos) << command;
-  EXPECT_EQ(chain.box.read("run/a/params.yaml"), "fail: false\nmarker_dir: \"\"\nsleep_ms: 0\nvalue: 1.0\n");
+  EXPECT_EQ(chain.box.read("run/a/params.yaml"), "fail: false\nmarker_dir: \"\"\nside_file: \"\"\nsleep_ms: 0\nvalue: 1.0\n");
   const std::string expected = chain.box.read("run/a/a.txt");
   std::filesystem::remove(chain.box.path("run/a/a.txt"));
   ASSERT_EQ(std::system(("cd '" + chain.box.dir().string() + "' && " + command).c_str()), 0) << command;
