@@ -24,6 +24,13 @@ stages:
       target_pressure: 1.0e5
       model: jager
       friction: 0.6
+      # Damping as Kuhn's DEMPLA applies it ("typically 0.02-0.10" of critical; its sand start
+      # files use 0.03 at the contacts, only while not sliding, and 0.05 on the bodies'
+      # velocity fluctuations, translation only). gt-triax inherits these with the law.
+      normal_damping_ratio: 0.03
+      tangential_damping_ratio: 0.03
+      damping_only_sticking: true
+      body_damping_ratio: 0.05
   triax:
     program: gt-triax
     inputs: [compact]
