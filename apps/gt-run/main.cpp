@@ -1,14 +1,17 @@
 // gt-run: the Make-style pipeline driver. Reads a manifest (docs/manifest.md), validates it
 // and every stage's params against its program before anything runs, then runs the stale
-// stages, printing each command line. Exit codes: 0 success, 2 bad manifest or options (or
+// stages, printing each command line. With --emit-makefile it writes the same plan as a GNU
+// Makefile instead (docs/make.md). Exit codes: 0 success, 2 bad manifest or options (or
 // a stage's 2), 3/4 a stage's numerical or I/O failure, 1 another stage failure, 130/143
 // interrupted by SIGINT/SIGTERM.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <sstream>
 
 #include "graintrace/core/error.hpp"
 #include "graintrace/core/log.hpp"
 #include "graintrace/core/version.hpp"
+#include "graintrace/io/atomic.hpp"
 #include "graintrace/pipeline/pipeline.hpp"
 
 int main(int argc, char** argv) {
@@ -28,6 +31,14 @@ int main(int argc, char** argv) {
   cli.add_flag("--force", options.force, "rerun the selected stages even when up to date");
   cli.add_option("-j,--jobs", options.jobs, "run up to N independent stages at once")->check(CLI::PositiveNumber);
   cli.add_option("--log-level", log_level, "trace, debug, info, warn, error or off");
+  bool emit_makefile = false;
+  std::string makefile_path;
+  auto* emit = cli.add_flag("--emit-makefile", emit_makefile,
+                            "write a GNU Makefile for the plan (docs/make.md) and the stages' parameter files; run nothing");
+  cli.add_option("-o,--output", makefile_path, "with --emit-makefile: the Makefile to write (default: stdout)")
+      ->needs(emit);
+  for (const char* name : {"--dry-run", "--explain", "--only", "--until", "--force", "--jobs"})
+    emit->excludes(cli.get_option(name));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -39,6 +50,21 @@ int main(int argc, char** argv) {
     const auto manifest = pipeline::load_manifest(manifest_path);
     const auto plan = pipeline::make_plan(manifest, run_dir.empty() ? manifest.run_dir : std::filesystem::path(run_dir),
                                           pipeline::executable_dir());
+    if (emit_makefile) {
+      std::string command = "gt-run " + manifest_path + (run_dir.empty() ? "" : " --run-dir " + run_dir) +
+                            " --emit-makefile" + (makefile_path.empty() ? "" : " -o " + makefile_path);
+      std::ostringstream text;
+      pipeline::write_makefile(plan, manifest_path, command, text);
+      const auto written = pipeline::write_params_files(plan);
+      if (makefile_path.empty()) {
+        std::cout << text.str() << std::flush;
+      } else {
+        io::write_text_atomically(makefile_path, text.str());
+        std::cerr << "gt-run: wrote " << makefile_path << " (" << plan.stages.size() << " stage rule(s), " << written
+                  << " parameter file(s) written)\n";
+      }
+      return 0;
+    }
     return pipeline::run_plan(plan, options, std::cout, std::cerr);
   } catch (const Error& e) {
     std::cout.flush();

@@ -2,7 +2,7 @@
 # sweeps expanded, fingerprints, the lock file and hash cache, and the process scheduler.
 add_library(graintrace_pipeline
   src/diagnostics.cpp src/manifest.cpp src/process.cpp src/plan.cpp src/files.cpp
-  src/lock_file.cpp src/runner.cpp)
+  src/lock_file.cpp src/runner.cpp src/makefile.cpp)
 add_library(graintrace::pipeline ALIAS graintrace_pipeline)
 target_include_directories(graintrace_pipeline PUBLIC include)
 target_link_libraries(graintrace_pipeline PUBLIC graintrace::core graintrace::io PRIVATE graintrace_warnings)

@@ -3,7 +3,7 @@
 add_executable(gt-fake-stage fake_stage.cpp)
 target_link_libraries(gt-fake-stage PRIVATE graintrace::io graintrace_warnings)
 
-add_executable(graintrace_pipeline_tests manifest_errors_test.cpp run_test.cpp driver_harness.cpp)
+add_executable(graintrace_pipeline_tests manifest_errors_test.cpp run_test.cpp make_test.cpp driver_harness.cpp)
 target_link_libraries(graintrace_pipeline_tests PRIVATE graintrace::pipeline GTest::gtest_main graintrace_warnings)
 target_compile_definitions(graintrace_pipeline_tests PRIVATE GT_BIN_DIR="$<TARGET_FILE_DIR:gt-run>")
 add_dependencies(graintrace_pipeline_tests gt-run gt-fake-stage)

@@ -16,16 +16,40 @@ namespace graintrace::pipeline::test {
 
 namespace {
 
-[[noreturn]] void exec_driver(const std::filesystem::path& dir, const std::vector<std::string>& args, int output_fd) {
+/// Runs `command` (argv[0] looked up on PATH) in `dir` with stdout and stderr on `output_fd`.
+[[noreturn]] void exec_in(const std::filesystem::path& dir, const std::vector<std::string>& command, int output_fd) {
   if (chdir(dir.c_str()) != 0) _exit(126);
   dup2(output_fd, STDOUT_FILENO);
   dup2(output_fd, STDERR_FILENO);
-  const std::string driver = bin_program("gt-run").string();
-  std::vector<char*> argv{const_cast<char*>(driver.c_str())};
-  for (const auto& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
+  std::vector<char*> argv;
+  for (const auto& arg : command) argv.push_back(const_cast<char*>(arg.c_str()));
   argv.push_back(nullptr);
-  execv(argv[0], argv.data());
+  execvp(argv[0], argv.data());
   _exit(127);
+}
+
+[[noreturn]] void exec_driver(const std::filesystem::path& dir, const std::vector<std::string>& args, int output_fd) {
+  std::vector<std::string> command{bin_program("gt-run").string()};
+  command.insert(command.end(), args.begin(), args.end());
+  exec_in(dir, command, output_fd);
+}
+
+DriverResult run_with(const std::filesystem::path& dir, const std::vector<std::string>& command) {
+  int fds[2];
+  if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    exec_in(dir, command, fds[1]);
+  }
+  close(fds[1]);
+  DriverResult result;
+  char buffer[4096];
+  ssize_t got = 0;
+  while ((got = read(fds[0], buffer, sizeof buffer)) > 0) result.output.append(buffer, static_cast<std::size_t>(got));
+  close(fds[0]);
+  result.exit_code = wait_exit(pid);
+  return result;
 }
 
 }  // namespace
@@ -54,21 +78,27 @@ std::string Sandbox::read(const std::string& name) const {
 }
 
 DriverResult run_driver(const std::filesystem::path& dir, const std::vector<std::string>& args) {
-  int fds[2];
-  if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+  std::vector<std::string> command{bin_program("gt-run").string()};
+  command.insert(command.end(), args.begin(), args.end());
+  return run_with(dir, command);
+}
+
+DriverResult run_program(const std::filesystem::path& dir, const std::vector<std::string>& command) {
+  return run_with(dir, command);
+}
+
+pid_t start_program(const std::filesystem::path& dir, const std::vector<std::string>& command,
+                    const std::filesystem::path& output_file) {
+  const int fd = open(output_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot open " + output_file.string());
   const pid_t pid = fork();
   if (pid == 0) {
-    close(fds[0]);
-    exec_driver(dir, args, fds[1]);
+    setpgid(0, 0);  // its own process group, as a shell's foreground job: Ctrl-C reaches all of it
+    exec_in(dir, command, fd);
   }
-  close(fds[1]);
-  DriverResult result;
-  char buffer[4096];
-  ssize_t got = 0;
-  while ((got = read(fds[0], buffer, sizeof buffer)) > 0) result.output.append(buffer, static_cast<std::size_t>(got));
-  close(fds[0]);
-  result.exit_code = wait_exit(pid);
-  return result;
+  setpgid(pid, pid);
+  close(fd);
+  return pid;
 }
 
 pid_t start_driver(const std::filesystem::path& dir, const std::vector<std::string>& args,

@@ -39,6 +39,13 @@ struct DriverResult {
 /// Runs `gt-run args...` in `dir` and waits for it.
 [[nodiscard]] DriverResult run_driver(const std::filesystem::path& dir, const std::vector<std::string>& args);
 
+/// Runs `command` (argv[0] looked up on PATH, e.g. make) in `dir` and waits for it.
+[[nodiscard]] DriverResult run_program(const std::filesystem::path& dir, const std::vector<std::string>& command);
+
+/// Starts `command` in `dir`, in a process group of its own (its pid), output to `output_file`.
+[[nodiscard]] pid_t start_program(const std::filesystem::path& dir, const std::vector<std::string>& command,
+                                  const std::filesystem::path& output_file);
+
 /// Starts `gt-run args...` in `dir` with its output going to `output_file`; returns its pid.
 [[nodiscard]] pid_t start_driver(const std::filesystem::path& dir, const std::vector<std::string>& args,
                                  const std::filesystem::path& output_file);

@@ -17,8 +17,8 @@ std::vector<std::string> PlannedStage::argv(const std::string& fingerprint) cons
   std::vector<std::string> args{program.string()};
   for (const auto& input : inputs) args.insert(args.end(), {"-i", input.path.string()});
   for (const auto& output : outputs) args.insert(args.end(), {"-o", output.string()});
-  args.insert(args.end(), {"--params", params_file().string(), "--log-file", log_file().string(), "--fingerprint",
-                           fingerprint});
+  args.insert(args.end(), {"--params", params_file().string(), "--log-file", log_file().string()});
+  if (!fingerprint.empty()) args.insert(args.end(), {"--fingerprint", fingerprint});
   return args;
 }
 

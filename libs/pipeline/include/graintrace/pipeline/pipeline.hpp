@@ -3,6 +3,7 @@
 #include "graintrace/pipeline/diagnostics.hpp"
 #include "graintrace/pipeline/files.hpp"
 #include "graintrace/pipeline/lock_file.hpp"
+#include "graintrace/pipeline/makefile.hpp"
 #include "graintrace/pipeline/manifest.hpp"
 #include "graintrace/pipeline/plan.hpp"
 #include "graintrace/pipeline/process.hpp"

@@ -34,7 +34,8 @@ struct PlannedStage {
 
   [[nodiscard]] std::filesystem::path params_file() const { return folder / "params.yaml"; }
   [[nodiscard]] std::filesystem::path log_file() const { return folder / "stage.log"; }
-  /// The stage's command line for a given fingerprint (DESIGN.md §7, docs/manifest.md).
+  /// The stage's command line for a given fingerprint (DESIGN.md §7, docs/manifest.md); an
+  /// empty fingerprint leaves --fingerprint out (the Makefile's recipes, docs/make.md).
   [[nodiscard]] std::vector<std::string> argv(const std::string& fingerprint) const;
 };
 
