@@ -51,10 +51,12 @@ int main(int argc, char** argv) {
     const auto plan = pipeline::make_plan(manifest, run_dir.empty() ? manifest.run_dir : std::filesystem::path(run_dir),
                                           pipeline::executable_dir());
     if (emit_makefile) {
-      std::string command = "gt-run " + manifest_path + (run_dir.empty() ? "" : " --run-dir " + run_dir) +
-                            " --emit-makefile" + (makefile_path.empty() ? "" : " -o " + makefile_path);
+      std::vector<std::string> command{"gt-run", manifest_path};
+      if (!run_dir.empty()) command.insert(command.end(), {"--run-dir", run_dir});
+      command.emplace_back("--emit-makefile");
+      if (!makefile_path.empty()) command.insert(command.end(), {"-o", makefile_path});
       std::ostringstream text;
-      pipeline::write_makefile(plan, manifest_path, command, text);
+      pipeline::write_makefile(plan, manifest_path, pipeline::command_line_text(command), text);
       const auto written = pipeline::write_params_files(plan);
       if (makefile_path.empty()) {
         std::cout << text.str() << std::flush;

@@ -1,0 +1,69 @@
+// The emitted Makefile with the real stages on the stage tests' tiny scene (150 spheres,
+// compacted, a short triaxial leg, its XDMF): `make -j 2` against gt-run, every HDF5 output
+// equal under h5diff with /provenance aside (its host, time, command line and fingerprint
+// vary by run) and the XDMF byte for byte; `make -q` then says up to date; a changed triax
+// parameter reruns triax and the XDMF only.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "driver_harness.hpp"
+
+namespace graintrace::pipeline::test {
+namespace {
+
+std::string manifest(const std::string& final_strain) {
+  return "pipeline: tiny\nrun_dir: run\nstages:\n"
+         "  pack:\n    program: gt-pack\n    outputs: [packing.h5]\n    params: {count: 150, solid_fraction: 0.45}\n"
+         "  compact:\n    program: gt-compact\n    inputs: [pack]\n    outputs: [compacted.h5]\n"
+         "  triax:\n    program: gt-triax\n    inputs: [compact]\n    outputs: [triax.h5]\n"
+         "    params: {final_strain: " + final_strain + ", snapshot_strains: [0.0]}\n"
+         "  paraview:\n    program: gt-xdmf\n    inputs: [triax]\n    outputs: [triax.xdmf]\n";
+}
+
+const char* const k_outputs[] = {"pack/packing.h5", "compact/compacted.h5", "triax/triax.h5", "paraview/triax.xdmf"};
+
+std::map<std::string, std::filesystem::file_time_type> stamps(const std::filesystem::path& run) {
+  std::map<std::string, std::filesystem::file_time_type> times;
+  for (const auto* output : k_outputs) times[output] = std::filesystem::last_write_time(run / output);
+  return times;
+}
+
+TEST(MakeStages, TinySceneUnderMakeEqualsGtRun) {
+  setenv("OMP_NUM_THREADS", "1", 1);  // the children inherit it: cheap on a shared machine
+  Sandbox box;
+  box.write("tiny.yaml", manifest("0.0005"));
+  const auto driver = run_driver(box.dir(), {"tiny.yaml", "--run-dir", "gt"});
+  ASSERT_EQ(driver.exit_code, 0) << driver.output;
+  const auto emit = run_driver(box.dir(), {"tiny.yaml", "--run-dir", "mk", "--emit-makefile", "-o", "tiny.mk"});
+  ASSERT_EQ(emit.exit_code, 0) << emit.output;
+  const auto made = run_program(box.dir(), {"make", "-f", "tiny.mk", "-j", "2"});
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  for (const auto* output : k_outputs) {
+    const std::string name = output;
+    if (name.substr(name.size() - 3) == ".h5") {
+      const auto diff = run_program(box.dir(), {"h5diff", "--exclude-path", "/provenance", "gt/" + name, "mk/" + name});
+      EXPECT_EQ(diff.exit_code, 0) << name << ":\n" << diff.output;
+    } else {
+      EXPECT_EQ(box.read("gt/" + name), box.read("mk/" + name)) << name;
+    }
+  }
+  EXPECT_EQ(run_program(box.dir(), {"make", "-q", "-f", "tiny.mk"}).exit_code, 0) << "a second make would run";
+
+  const auto before = stamps(box.path("mk"));
+  box.write("tiny.yaml", manifest("0.001"));
+  ASSERT_EQ(run_driver(box.dir(), {"tiny.yaml", "--run-dir", "mk", "--emit-makefile", "-o", "tiny.mk"}).exit_code, 0);
+  const auto again = run_program(box.dir(), {"make", "-f", "tiny.mk", "-j", "2"});
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const auto after = stamps(box.path("mk"));
+  for (const auto* output : k_outputs) {
+    const bool downstream = std::string(output).rfind("triax", 0) == 0 || std::string(output).rfind("paraview", 0) == 0;
+    EXPECT_EQ(before.at(output) != after.at(output), downstream) << output << "\n" << again.output;
+  }
+}
+
+}  // namespace
+}  // namespace graintrace::pipeline::test
