@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -169,7 +170,9 @@ TEST(Make, BadPathIsOneLineNamingIt) {
   const auto result = run_driver(study.box.dir(), {"manifest.yaml", "--run-dir", "a:b", "--emit-makefile"});
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_NE(result.output.find("'a:b/"), std::string::npos) << result.output;
-  EXPECT_NE(result.output.find("stages."), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("manifest.yaml: stages.a (a) output: path 'a:b/a/a.txt'"), std::string::npos)
+      << result.output;
+  EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 2) << "one line, then 'nothing was run'";
   EXPECT_FALSE(std::filesystem::exists(study.box.path("a:b"))) << "nothing written";
 }
 

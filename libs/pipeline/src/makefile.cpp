@@ -84,7 +84,7 @@ void write_makefile(const Plan& plan, const std::string& manifest_in, const std:
   const std::string manifest = comment_text(manifest_in), command = comment_text(command_in);
   // A path make cannot hold fails first, naming its stage, before anything is written.
   for (const auto& stage : plan.stages) {
-    const std::string what = "stages." + stage.stage + " (" + stage.name + ")";
+    const std::string what = manifest + ": stages." + stage.stage + " (" + stage.name + ")";
     for (const auto& input : stage.inputs) (void)make_rule_word(input.path.string(), what + " input");
     for (const auto& output : stage.outputs) (void)make_rule_word(output.string(), what + " output");
     (void)make_rule_word(stage.params_file().string(), what + " params");
