@@ -97,6 +97,9 @@ void write_makefile(const Plan& plan, const std::string& manifest_in, const std:
      << "# Run make in the folder gt-run was run in: paths are relative to it. docs/make.md explains the rules.\n"
      << "# Parameter files are written by gt-run at emit time, only where their text changed; the\n"
      << "# rules below recreate one that is missing.\n\n"
+     << "ifeq ($(filter grouped-target,$(.FEATURES)),)\n"
+     << "$(error GNU make 4.3 or later is needed (grouped targets, &:))\n"
+     << "endif\n"
      << ".DELETE_ON_ERROR:\n.SUFFIXES:\ngt_eq := =\n\n";
 
   std::vector<std::filesystem::path> all_outputs, cleaned, folders;
