@@ -1,5 +1,5 @@
 // The plan as a Makefile (gt-run --emit-makefile, docs/make.md): on the driver tests' tiny
-// gt-fake-stage pipeline (with a sweep, and a run folder whose name holds a space, a quote
+// gt-fake-stage pipeline (with a sweep, and a run folder whose name holds spaces, quotes, a `#`
 // and a `$`), `make -j 2` writes the same bytes as gt-run, a second make does nothing, a
 // changed parameter reruns exactly that stage and its consumers, an interrupted make leaves
 // no finished-looking output, and `clean` removes only what the rules write.
@@ -26,7 +26,7 @@ std::string manifest(const std::string& c_params = "{value: 5}", const std::stri
          "  d:\n    program: gt-fake-stage\n    outputs: [d.txt]\n    params: " + d_params + "\n";
 }
 
-const std::string k_make_run = "mk run 'q' $HOME";  // quoted for make and the shell, or it breaks
+const std::string k_make_run = "mk run 'q' \"x\" #1 $HOME";  // quoted for make and the shell, or it breaks
 
 /// Every regular file under `folder` but the driver's own (dot files), relative path -> bytes.
 std::map<std::string, std::string> outputs_in(const std::filesystem::path& folder) {
