@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <graintrace_test/sample_state.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "graintrace/io/particles.hpp"
@@ -195,12 +196,17 @@ void write_compacted_input(const std::string& name) {
       {{"C", 0}}, "friction: 0.6\nshear_modulus: 29000000000\n");
 }
 
+// In page order: results first, the scene beside the paper's, then what went in (collapsed).
 const std::vector<std::string> k_sections = {
-    "Inputs and provenance", "Scene", "Resolved parameters", "Quasi-static conditions (DEM Methods)",
-    "Stress–strain behaviour (Fig. 3)", "Grain motions: standard deviations of tangential contact motions (Table 1)",
-    "Single-contact tracks (Figs. 5–6)", "Contact motions relative to the mean field (Fig. 7)", "Contact longevity (Table 2)",
+    "Quasi-static conditions (DEM Methods)", "Stress–strain behaviour (Fig. 3)",
+    "Grain motions: standard deviations of tangential contact motions (Table 1)", "Single-contact tracks (Figs. 5–6)",
+    "Contact motions relative to the mean field (Fig. 7)", "Contact longevity (Table 2)",
     "Persistence of strong contacts (Fig. 8)", "Conformity of movements with the mean field by distance (Fig. 9)",
-    "Persistence of force chains (Fig. 10)", "The paper's values used in this report"};
+    "Persistence of force chains (Fig. 10)", "Scene", "The paper's values used in this report", "Inputs and provenance",
+    "Resolved parameters"};
+// The sections rendered closed (<details>): provenance and parameters, last.
+const std::vector<std::string> k_collapsed = {"The paper's values used in this report", "Inputs and provenance",
+                                              "Resolved parameters"};
 
 const std::vector<std::string> k_figures = {"quasi_static",        "fig3a_stress_ratio",   "fig3b_volumetric_strain",
                                             "fig7a_scatter",       "fig7b_xi1_density",    "fig8_strong_persistence",
@@ -235,10 +241,24 @@ TEST_F(GtReport, FullReportHasEverySectionAndTheFixtureNumbers) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string html = read_text(scratch("full/index.html"));
   const std::string md = read_text(scratch("full/index.md"));
+  std::size_t previous_html = 0, previous_md = 0;
   for (const auto& title : k_sections) {
-    EXPECT_TRUE(contains(html, "<h2>" + report::html_escape(title) + "</h2>")) << title;
-    EXPECT_TRUE(contains(md, "## " + title + "\n")) << title;
+    SCOPED_TRACE(title);
+    const std::size_t at_html = html.find("<h2>" + report::html_escape(title) + "</h2>");
+    const std::size_t at_md = md.find("## " + title + "\n");
+    ASSERT_NE(at_html, std::string::npos);
+    ASSERT_NE(at_md, std::string::npos);
+    EXPECT_GT(at_html, previous_html);  // the page order: results first, inputs and parameters last
+    EXPECT_GT(at_md, previous_md);
+    previous_html = at_html;
+    previous_md = at_md;
+    const bool collapsed = std::find(k_collapsed.begin(), k_collapsed.end(), title) != k_collapsed.end();
+    EXPECT_EQ(contains(html, "<details>\n<summary><h2>" + report::html_escape(title) + "</h2>"), collapsed);
   }
+  // No hash or parameter before the first result; long cells may break (no sideways scroll).
+  EXPECT_LT(html.find("Quasi-static conditions"), html.find("SHA-256"));
+  EXPECT_TRUE(contains(html, "th,td{") && contains(html, "overflow-wrap:anywhere"));
+  EXPECT_TRUE(contains(html, "<meta name=\"viewport\""));
   EXPECT_NO_THROW(xml::Parser(html.substr(html.find("<html"))).parse());
   // Peak friction angle: asin((280 - 100) / (280 + 100)).
   const double phi = std::asin(180.0 / 380.0) * 180.0 / M_PI;

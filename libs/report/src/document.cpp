@@ -14,18 +14,22 @@ namespace graintrace::report {
 
 namespace {
 
-constexpr const char* k_css = R"(body{font-family:system-ui,-apple-system,"Segoe UI",Helvetica,Arial,sans-serif;max-width:60rem;margin:2rem auto;padding:0 1rem;color:#1b1b1b;line-height:1.45}
+// No sideways scrolling at 1280 px and below: table cells, captions and preformatted text
+// may break anywhere (SHA-256 hashes and paths have no spaces), tables never exceed the page.
+constexpr const char* k_css = R"(body{font-family:system-ui,-apple-system,"Segoe UI",Helvetica,Arial,sans-serif;max-width:60rem;margin:2rem auto;padding:0 1rem;color:#1b1b1b;line-height:1.45;overflow-wrap:anywhere}
 h1{font-size:1.6rem;margin-bottom:.2rem}h2{font-size:1.25rem;border-bottom:1px solid #ccc;padding-bottom:.2rem;margin-top:2.2rem}
 p.subtitle{color:#555;margin-top:0}
-table{border-collapse:collapse;margin:.6rem 0 1rem 0;font-size:.9rem}
+table{border-collapse:collapse;margin:.6rem 0 1rem 0;font-size:.9rem;max-width:100%}
 caption{text-align:left;font-weight:600;padding-bottom:.3rem}
-th,td{border:1px solid #bbb;padding:.25rem .55rem;text-align:left;vertical-align:top}
+th,td{border:1px solid #bbb;padding:.25rem .55rem;text-align:left;vertical-align:top;overflow-wrap:anywhere;word-break:break-word}
 th{background:#eef1f5}td.paper,th.paper{background:#fbf6e6;font-style:italic}
 p.note{font-size:.85rem;color:#444;margin-top:-.6rem}
 div.na{border-left:4px solid #c77;background:#fbeeee;padding:.4rem .7rem;margin:.6rem 0}
 figure{margin:1rem 0}figure img{max-width:100%;border:1px solid #ddd}figcaption{font-size:.9rem;color:#333}
-pre{background:#f5f5f5;padding:.6rem;overflow-x:auto;font-size:.8rem}
+pre{background:#f5f5f5;padding:.6rem;white-space:pre-wrap;overflow-wrap:anywhere;font-size:.8rem}
 nav ol{columns:2;font-size:.9rem}
+details{margin-top:2.2rem}summary{cursor:pointer}summary h2{display:inline-block;margin:0;border:none}
+
 )";
 
 std::string markdown_cell(const std::string& text) {
@@ -157,7 +161,7 @@ std::string format_percent(double value, int digits) {
 std::string format_count(long long value) { return std::to_string(value); }
 
 std::string Document::html() const {
-  std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>" +
+  std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n<title>" +
                     html_escape(title) + "</title>\n<style>\n" + k_css + "</style>\n</head>\n<body>\n";
   out += "<h1>" + html_escape(title) + "</h1>\n";
   if (!subtitle.empty()) out += "<p class=\"subtitle\">" + html_escape(subtitle) + "</p>\n";
@@ -165,8 +169,11 @@ std::string Document::html() const {
   for (const auto& s : sections) out += "<li><a href=\"#" + s.anchor + "\">" + html_escape(s.title) + "</a></li>\n";
   out += "</ol></nav>\n";
   for (const auto& s : sections) {
-    out += "<section id=\"" + s.anchor + "\">\n<h2>" + html_escape(s.title) + "</h2>\n";
+    out += "<section id=\"" + s.anchor + "\">\n";
+    if (s.collapsed) out += "<details>\n<summary><h2>" + html_escape(s.title) + "</h2> (click to show)</summary>\n";
+    else out += "<h2>" + html_escape(s.title) + "</h2>\n";
     for (const auto& b : s.blocks) std::visit(HtmlBlock{out}, b);
+    if (s.collapsed) out += "</details>\n";
     out += "</section>\n";
   }
   out += "</body>\n</html>\n";
@@ -178,7 +185,9 @@ std::string Document::markdown() const {
   if (!subtitle.empty()) out += subtitle + "\n\n";
   for (const auto& s : sections) {
     out += "## " + s.title + "\n\n";
+    if (s.collapsed) out += "<details>\n<summary>show " + s.title + "</summary>\n\n";
     for (const auto& b : s.blocks) std::visit(MarkdownBlock{out}, b);
+    if (s.collapsed) out += "</details>\n\n";
   }
   return out;
 }

@@ -143,9 +143,9 @@ class Builder {
     subtitle += ". Values in shaded italic columns are the paper's (paper/contact-transience.tex, typed in "
                 "libs/report/paper_reference.hpp); every other number is computed from these files.";
     doc_.subtitle = subtitle;
-    inputs_section();
-    scene_section();
-    parameters_section();
+    // Results first (quasi-static conditions, stress-strain, the paper-vs-ours tables and
+    // figures, the scene beside the paper's); what went in (inputs, provenance, every
+    // parameter, the paper's values typed in) last, in collapsed sections.
     quasi_static_section();
     stress_strain_section();
     table1_section();
@@ -155,7 +155,13 @@ class Builder {
     fig8_section();
     fig9_section();
     fig10_section();
+    scene_section();
     paper_values_section();
+    doc_.sections.back().collapsed = true;
+    inputs_section();
+    doc_.sections.back().collapsed = true;
+    parameters_section();
+    doc_.sections.back().collapsed = true;
     out.document = std::move(doc_);
     out.figures = std::move(figures_);
     return out;

@@ -44,11 +44,14 @@ struct FigureBlock {
 
 using Block = std::variant<Paragraph, NotAvailable, Table, Preformatted, FigureBlock>;
 
-/// One titled section; `anchor` is its HTML id.
+/// One titled section; `anchor` is its HTML id. A `collapsed` section (inputs, provenance,
+/// parameters) renders closed: HTML <details>, its title the <summary>; in Markdown the same
+/// <details> wrapper under the "## title" heading.
 struct Section {
   std::string anchor;
   std::string title;
   std::vector<Block> blocks;
+  bool collapsed = false;
 };
 
 /// The whole report.
