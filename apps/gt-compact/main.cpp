@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
         done += n;
         maybe_checkpoint();
         d = dem::compute_diagnostics(system);
-        progress.update(done, fmt::format("p {:.4g} Pa, Ek {:.3g} J", d.pressure,
+        progress.update(done, fmt::format("p {:.4g} Pa, e {:.4f}, Z {:.2f}, Ek {:.3g} J", d.pressure, d.void_ratio,
+                                          d.coordination_no_rattlers,
                                           d.translational_kinetic_energy + d.rotational_kinetic_energy));
       }
     } else {
@@ -94,10 +95,14 @@ int main(int argc, char** argv) {
         maybe_checkpoint();
         d = dem::compute_diagnostics(system);
         const double error = std::abs(d.pressure - target) / target;
-        progress.update(system.step - first_step,
-                        fmt::format("p {:.4g} Pa (error {:.2e}), e {:.4f}, unbalanced {:.2e}, Ek/Ee {:.2e}, Z {:.2f}",
-                                    d.pressure, error, d.void_ratio, d.unbalanced_force_ratio, d.kinetic_to_elastic,
-                                    d.coordination_no_rattlers));
+        // No percentage of max_steps: the run ends on convergence, so the line gives the distance
+        // of each measure to its tolerance and an ETA extrapolated from them (or none).
+        progress.update_converging(
+            fmt::format("step {}, p {:.4g} Pa, e {:.4f}, Z {:.2f} (no rattlers)", system.step - first_step, d.pressure,
+                        d.void_ratio, d.coordination_no_rattlers),
+            {{"p error", error, params.real("pressure_tolerance")},
+             {"unbalanced", d.unbalanced_force_ratio, params.real("unbalanced_tolerance")},
+             {"Ek/Ee", d.kinetic_to_elastic, params.real("kinetic_tolerance")}});
         const bool load_bearing = d.rattler_count < static_cast<std::int64_t>(system.particles.size());
         if (load_bearing && error < params.real("pressure_tolerance") &&
             d.unbalanced_force_ratio < params.real("unbalanced_tolerance") &&

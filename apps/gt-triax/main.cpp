@@ -161,6 +161,11 @@ int main(int argc, char** argv) {
 
     stages::Progress progress("triax", mode == "fixed" ? static_cast<double>(params.integer("steps")) : final_strain);
     auto axial = [&] { return -stages::log_strain(system.cell, reference)[0]; };
+    // q/p with q = sigma11 - (sigma22 + sigma33) / 2 and p = trace / 3 (as dem::Diagnostics).
+    auto stress_ratio = [](const geom::Mat3& sigma) {
+      const double p = sigma.trace() / 3;
+      return p != 0 ? (sigma(0, 0) - 0.5 * (sigma(1, 1) + sigma(2, 2))) / p : std::nan("");
+    };
     auto record = [&](bool series_row) {
       const auto t0 = std::chrono::steady_clock::now();
       if (series_row) series.add(dem::compute_diagnostics(system), stages::log_strain(system.cell, reference));
@@ -187,8 +192,9 @@ int main(int argc, char** argv) {
       if (series_row) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         progress.update(mode == "fixed" ? static_cast<double>(system.step - first_step) : axial(),
-                        fmt::format("-eps11 {:.4f}, p {:.4g} Pa, error {:+.2e}, {:.3g} steps/s", axial(),
-                                    simulation.stress().trace() / 3, servo.relative_error(),
+                        fmt::format("-eps11 {:.4f}, p {:.4g} Pa, q/p {:.4f}, confinement error {:+.2e}, {:.3g} steps/s",
+                                    axial(), simulation.stress().trace() / 3, stress_ratio(simulation.stress()),
+                                    servo.relative_error(),
                                     static_cast<double>(system.step - first_step) / std::max(elapsed, 1e-9)));
       }
     }

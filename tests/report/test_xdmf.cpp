@@ -1,9 +1,12 @@
 // gt-xdmf on a crafted triax file whose snapshot ids are not 0..N-1 in row order and whose
 // contacts cross the periodic boundary: the XDMF parses, every HDF dataset it references
 // exists with the declared dimensions, contact lines connect the right rows (or the image
-// node at x_second + H n), and the triax file is left untouched.
+// node at x_second + H n), the particles, contacts and cell are three temporal grids with
+// fixed names, strain and step are field data, the final state is the last time step, the
+// pvpython script is written, and the triax file is left untouched.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <sstream>
 
 #include "graintrace/core/sha256.hpp"
@@ -21,7 +24,7 @@ fixture::FixtureSnapshot snapshot(const std::string& name, double strain, std::i
   s.name = name;
   s.strain = strain;
   s.step = step;
-  s.time = 0.01 * static_cast<double>(step);
+  s.time = 0.001 * static_cast<double>(step);  // before the final state (1 s)
   s.cell = 10.0 * Eigen::Matrix3d::Identity();
   s.id = {5, 3, 9, 1};
   s.radius = {0.5, 0.6, 0.7, 0.8};
@@ -65,15 +68,60 @@ TEST(GtXdmf, ReferencesExistWithDeclaredDimensions) {
   ASSERT_EQ(root->name, "Xdmf");
   EXPECT_EQ(root->attributes.at("Version"), "3.0");
 
-  // Two time steps, in step order (0a first), each with particles, contacts and the box.
-  std::vector<const xml::Element*> grids, times, items;
-  root->collect("Grid", grids);
-  root->collect("Time", times);
+  // Three temporal grids with fixed names; time steps 0a, 0b (step order) and the final state
+  // (step 1000, time 1 s, 8 particles, no contacts: no contacts grid at that step).
+  const xml::Element& domain = *root->children.at(0);
+  ASSERT_EQ(domain.children.size(), 3u);
+  const std::vector<std::string> names = {"particles", "contacts", "cell"};
+  const std::vector<std::size_t> steps = {3, 2, 3};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const xml::Element& collection = *domain.children[k];
+    SCOPED_TRACE(names[k]);
+    EXPECT_EQ(collection.attributes.at("Name"), names[k]);
+    EXPECT_EQ(collection.attributes.at("CollectionType"), "Temporal");
+    ASSERT_EQ(collection.children.size(), steps[k]);
+    double previous = -1;
+    for (const auto& grid : collection.children) {
+      EXPECT_EQ(grid->attributes.at("Name"), names[k]);  // block names do not change with time
+      std::vector<const xml::Element*> time, attributes, topology;
+      grid->collect("Time", time);
+      grid->collect("Attribute", attributes);
+      grid->collect("Topology", topology);
+      ASSERT_EQ(time.size(), 1u);
+      const double t = std::stod(time[0]->attributes.at("Value"));
+      EXPECT_GT(t, previous);
+      previous = t;
+      // strain, step and time as field data (Center="Grid"), which every reader exposes
+      std::map<std::string, std::string> fields;
+      for (const auto* a : attributes)
+        if (a->attributes.at("Center") == "Grid") fields[a->attributes.at("Name")] = words(a->children.at(0)->text).at(0);
+      ASSERT_EQ(fields.size(), 3u);
+      EXPECT_EQ(std::stod(fields.at("time")), t);
+      ASSERT_EQ(topology.size(), 1u);
+      ASSERT_EQ(topology[0]->children.size(), 1u) << "explicit connectivity";
+      if (k == 0) EXPECT_EQ(topology[0]->attributes.at("TopologyType"), "Polyvertex");
+      if (k == 2) {  // the cell as an outline of 12 lines, never a solid
+        EXPECT_EQ(topology[0]->attributes.at("TopologyType"), "Polyline");
+        EXPECT_EQ(topology[0]->attributes.at("NumberOfElements"), "12");
+      }
+      if (k != 1 && grid.get() == collection.children.back().get()) {
+        EXPECT_EQ(t, 1.0);  // the last time step is the end of the run
+        EXPECT_EQ(fields.at("step"), "1000");
+        EXPECT_NEAR(std::stod(fields.at("axial_strain")), 0.01, 1e-12);
+      }
+      if (grid.get() == collection.children.front().get()) {
+        EXPECT_EQ(fields.at("step"), "100");
+        EXPECT_NEAR(std::stod(fields.at("axial_strain")), 0.001, 1e-12);
+      }
+    }
+  }
+  const std::string text = read_text(scratch("view/tx.xdmf"));
+  EXPECT_EQ(text.find("Hexahedron"), std::string::npos);
+  EXPECT_NE(text.find(">../tx.h5:/snapshots/0a/position<"), std::string::npos) << "triax file relative to the XDMF";
+  EXPECT_NE(text.find(">tx.xdmf.h5:/final/cell_nodes<"), std::string::npos) << "sidecar by file name";
+  EXPECT_NE(text.find("move the run folder as a whole"), std::string::npos);
+  std::vector<const xml::Element*> items;
   root->collect("DataItem", items);
-  ASSERT_EQ(times.size(), 2u);
-  EXPECT_LT(std::stod(times[0]->attributes.at("Value")), std::stod(times[1]->attributes.at("Value")));
-  EXPECT_EQ(grids.size(), 1u + 2u * 4u);
-  EXPECT_EQ(grids[1]->attributes.at("Name"), "0a");
 
   std::size_t hdf_items = 0;
   for (const auto* item : items) {
@@ -98,7 +146,8 @@ TEST(GtXdmf, ReferencesExistWithDeclaredDimensions) {
     if (dtype == io::Dtype::int64) { EXPECT_TRUE(number == "Int" && precision == 8); }
     if (dtype == io::Dtype::uint8) { EXPECT_TRUE(number == "UChar" && precision == 1); }
   }
-  EXPECT_EQ(hdf_items, 2u * (5 + 5 + 1));  // particles: geometry + 4; contacts: 2 + 3; box: 1
+  // particles: connectivity + geometry + 4; contacts: connectivity + nodes + 3; cell: corners
+  EXPECT_EQ(hdf_items, 3u * 6 + 2u * 5 + 3u * 1);
   EXPECT_TRUE(std::filesystem::exists(scratch("view/tx.xdmf.h5")));
 
   // Connectivity of 0a: rows by id (5 -> 0, 3 -> 1, 9 -> 2, 1 -> 3); crossing contacts end
@@ -110,9 +159,18 @@ TEST(GtXdmf, ReferencesExistWithDeclaredDimensions) {
   const auto nodes = side.root().read<double>("snapshots/0a/nodes", &shape);
   ASSERT_EQ(shape, (io::Shape{6, 3}));
   EXPECT_EQ(std::vector<double>(nodes.begin() + 12, nodes.end()), (std::vector<double>{1, 1, -0.5, 11, 1, 9.5}));
-  const auto box = side.root().read<double>("snapshots/0a/box_nodes");
+  const auto box = side.root().read<double>("snapshots/0a/cell_nodes");
+  EXPECT_EQ(side.root().read<std::int64_t>("final/point_connectivity"), (std::vector<std::int64_t>{0, 1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(side.root().read<std::int64_t>("snapshots/0a/point_connectivity"), (std::vector<std::int64_t>{0, 1, 2, 3}));
   EXPECT_EQ(std::vector<double>(box.begin() + 18, box.begin() + 21), (std::vector<double>{10, 10, 10}));
   for (const auto& name : side.root().children()) EXPECT_NE(name.front(), '.');
+
+  // The pvpython script beside it opens the XDMF found next to itself, spheres sized by
+  // radius, contacts coloured by normal force.
+  const std::string script = read_text(scratch("view/tx_paraview.py"));
+  for (const char* what : {"XDMF = os.path.join(HERE, 'tx.xdmf')", "Xdmf3ReaderT", "GlyphType='Sphere'",
+                           "ScaleArray = ['POINTS', 'radius']", "('CELLS', 'normal_force')", "'/Root/' + name"})
+    EXPECT_NE(script.find(what), std::string::npos) << what;
 }
 
 TEST(GtXdmf, FileWithoutSnapshotsIsRefused) {
@@ -122,4 +180,5 @@ TEST(GtXdmf, FileWithoutSnapshotsIsRefused) {
   EXPECT_NE(r.err.find("no snapshot"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(scratch("nosnap.xdmf")));
   EXPECT_FALSE(std::filesystem::exists(scratch("nosnap.xdmf.h5")));
+  EXPECT_FALSE(std::filesystem::exists(scratch("nosnap_paraview.py")));
 }

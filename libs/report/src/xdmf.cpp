@@ -3,6 +3,7 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <unordered_map>
 
@@ -41,6 +42,96 @@ std::string attribute(const std::string& name, const std::string& type, const st
          data_item(item, indent + "  ") + indent + "</Attribute>\n";
 }
 
+// A field-data value (Center="Grid": one value for the whole grid, exposed by all three
+// ParaView XDMF readers as field data, so it follows the time step).
+std::string field(const std::string& name, const std::string& number, const std::string& value, const std::string& indent) {
+  return indent + "<Attribute Name=\"" + name + "\" AttributeType=\"Scalar\" Center=\"Grid\">\n" + indent +
+         "  <DataItem Dimensions=\"1\" NumberType=\"" + number + "\" Precision=\"8\" Format=\"XML\">" + value +
+         "</DataItem>\n" + indent + "</Attribute>\n";
+}
+
+// One time step: a snapshot, or the final state of the run (the root datasets of the file).
+struct Frame {
+  std::string name;         // snapshot name, or "final"
+  std::string side_group;   // its group in the sidecar
+  std::string positions, radius, velocity, angular_velocity, id;  // datasets in the triax file
+  std::string pairs, image, normal_force, tangential_force, sliding, edges;
+  double strain = 0, time = 0;  // eps11, s
+  std::int64_t step = 0;
+};
+
+std::string python_string(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) {
+    if (c == '\\' || c == '\'') out += '\\';
+    out += c;
+  }
+  return out + "'";
+}
+
+// The pvpython script written beside the sidecar (see xdmf.hpp).
+std::string pvpython_script(const std::string& xdmf_name) {
+  return R"(# Written by gt-xdmf: opens )" + xdmf_name + R"( in ParaView with the particles drawn as
+# spheres of their radius, the contacts as lines coloured by normal force and the periodic
+# cell as an outline, at the last time step (the end of the run).
+#   pvpython )" + xdmf_name.substr(0, xdmf_name.rfind('.')) + R"(_paraview.py [--screenshot out.png]
+#   or in the ParaView GUI: View > Python Shell > Run Script.
+# The XDMF is found beside this script; it references its sidecar by file name and the
+# triax file by a relative path, so keep the run folder together when moving it.
+import os
+import sys
+
+from paraview.simple import *  # noqa: F401,F403
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+XDMF = os.path.join(HERE, )" + python_string(xdmf_name) + R"()
+
+
+def block(source, name):
+    """The temporal grid `name` (particles, contacts or cell) of the XDMF."""
+    extract = ExtractBlock(registrationName=name, Input=source)
+    try:
+        extract.Selectors = ['/Root/' + name]  # ParaView >= 5.10
+    except AttributeError:
+        extract.BlockIndices = [{'particles': 1, 'contacts': 2, 'cell': 3}[name]]
+    return MergeBlocks(registrationName=name + ' (merged)', Input=extract)
+
+
+def main(argv):
+    reader = Xdmf3ReaderT(registrationName=os.path.basename(XDMF), FileName=[XDMF])
+    reader.UpdatePipelineInformation()
+    view = GetActiveViewOrCreate('RenderView')
+    particles = block(reader, 'particles')
+    spheres = Glyph(registrationName='spheres (radius)', Input=particles, GlyphType='Sphere')
+    spheres.ScaleArray = ['POINTS', 'radius']
+    spheres.ScaleFactor = 2.0  # the sphere glyph has radius 0.5
+    spheres.GlyphMode = 'All Points'
+    spheres.GlyphType.ThetaResolution = 16
+    spheres.GlyphType.PhiResolution = 12
+    Show(spheres, view).Opacity = 0.35
+    contacts = block(reader, 'contacts')
+    lines = Show(contacts, view)
+    ColorBy(lines, ('CELLS', 'normal_force'))
+    lines.LineWidth = 2.0
+    lines.RescaleTransferFunctionToDataRange(True, False)
+    lines.SetScalarBarVisibility(view, True)
+    cell = Show(block(reader, 'cell'), view)
+    cell.AmbientColor = cell.DiffuseColor = [0.0, 0.0, 0.0]
+    scene = GetAnimationScene()
+    scene.UpdateAnimationUsingDataTimeSteps()
+    times = reader.TimestepValues
+    if times:
+        scene.AnimationTime = times[-1] if isinstance(times, (list, tuple)) else times
+    view.ResetCamera()
+    Render(view)
+    if '--screenshot' in argv:
+        SaveScreenshot(argv[argv.index('--screenshot') + 1], view, ImageResolution=[1280, 960])
+
+
+main(getattr(sys, 'argv', []))
+)";
+}
+
 }  // namespace
 
 XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::filesystem::path& xdmf,
@@ -55,9 +146,35 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
 
   XdmfSummary summary;
   summary.sidecar = xdmf.string() + ".h5";
+  summary.script = xdmf.parent_path() / (xdmf.stem().string() + "_paraview.py");
   const std::filesystem::path folder = std::filesystem::absolute(xdmf).parent_path();
   const std::string triax_ref = std::filesystem::relative(std::filesystem::absolute(triax_path), folder).string();
   const std::string sidecar_ref = summary.sidecar.filename().string();
+
+  // The time steps: every snapshot, then the final state when it is later than the last one.
+  std::vector<Frame> frames;
+  for (const auto& info : snapshots) {
+    const std::string g = "/snapshots/" + info.name + "/";
+    frames.push_back({info.name, "snapshots/" + info.name, g + "position", g + "radius", g + "velocity",
+                      g + "angular_velocity", g + "id", g + "contact_particle_id", g + "contact_image",
+                      g + "contact_normal_force", g + "contact_tangential_force", g + "contact_sliding", g + "edges",
+                      info.strain, info.time, info.step});
+  }
+  {
+    const io::Group sim = root.open_group("simulation");
+    Frame last{"final", "final", "/particles/all/position", "/particles/all/radius", "/particles/all/velocity",
+               "/particles/all/angular_velocity", "/particles/all/id", "/contacts/particle_id", "/contacts/image",
+               "/contacts/normal_force", "/contacts/tangential_force", "/contacts/sliding", "/particles/all/box/edges",
+               0.0, sim.real_attribute("time"), sim.integer_attribute("step")};
+    // eps11 = ln(H11 / H0_11), the triax schema's log strain, from the final box.
+    const auto edges = root.read<double>("particles/all/box/edges");
+    const auto reference = root.read<double>("cell/reference_edges");
+    last.strain = std::log(edges.at(0) / reference.at(0));
+    if (last.step > frames.back().step) {
+      frames.push_back(std::move(last));
+      summary.final_state = true;
+    }
+  }
 
   struct Counts {
     std::size_t particles = 0, contacts = 0, nodes = 0;
@@ -69,18 +186,18 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
     const io::Group side_root = side.root();
     side_root.set_attribute("description",
                             std::string("gt-xdmf helper for ") + triax_ref +
-                                ": per snapshot, nodes = particle positions then image-shifted copies of the second "
-                                "particle of contacts crossing the periodic boundary; connectivity = rows into nodes; "
-                                "box_nodes = cell corners");
+                                ": per time step (snapshots/<name>, then final = the end of the run), nodes = particle "
+                                "positions then image-shifted copies of the second particle of contacts crossing the "
+                                "periodic boundary; connectivity = contact rows into nodes; point_connectivity = "
+                                "0..P-1 (one vertex per particle); cell_nodes = cell corners");
     side_root.set_attribute("source", triax_ref);
     const io::Group side_snapshots = side_root.create_group("snapshots");
-    for (const auto& info : snapshots) {
-      const io::Group g = root.open_group("snapshots/" + info.name);
-      const auto ids = g.read<std::int64_t>("id");
-      const auto position = g.read<double>("position");
-      const auto pairs = g.read<std::int64_t>("contact_particle_id");
-      const auto image = g.read<std::int32_t>("contact_image");
-      const auto edges = g.read<double>("edges");  // rows = lattice vectors
+    for (const auto& frame : frames) {
+      const auto ids = root.read<std::int64_t>(frame.id);
+      const auto position = root.read<double>(frame.positions);
+      const auto pairs = root.read<std::int64_t>(frame.pairs);
+      const auto image = root.read<std::int32_t>(frame.image);
+      const auto edges = root.read<double>(frame.edges);  // rows = lattice vectors
       std::unordered_map<std::int64_t, std::int64_t> row;
       for (std::size_t k = 0; k < ids.size(); ++k) row.emplace(ids[k], static_cast<std::int64_t>(k));
       std::vector<double> nodes = position;
@@ -91,9 +208,8 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
         for (int e = 0; e < 2; ++e) {
           const auto it = row.find(pairs[2 * c + static_cast<std::size_t>(e)]);
           if (it == row.end())
-            throw bad_input(triax_path.string() + ": /snapshots/" + info.name + "/contact_particle_id row " +
-                            std::to_string(c) + " names particle " + std::to_string(pairs[2 * c + e]) +
-                            ", which is not in /snapshots/" + info.name + "/id");
+            throw bad_input(triax_path.string() + ": " + frame.pairs + " row " + std::to_string(c) + " names particle " +
+                            std::to_string(pairs[2 * c + e]) + ", which is not in " + frame.id);
           r[static_cast<std::size_t>(e)] = it->second;
         }
         const int* n = &image[3 * c];
@@ -118,10 +234,14 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
           for (int j = 0; j < 3; ++j) x += f[static_cast<std::size_t>(j)] * edges[static_cast<std::size_t>(3 * j + i)];
           box.push_back(x);
         }
-      const io::Group s = side_snapshots.create_group(info.name);
+      std::vector<std::int64_t> points(ids.size());
+      for (std::size_t k = 0; k < points.size(); ++k) points[k] = static_cast<std::int64_t>(k);
+      const io::Group s = frame.name == "final" && frame.side_group == "final" ? side_root.create_group("final")
+                                                                               : side_snapshots.create_group(frame.name);
       s.write("nodes", nodes, {nodes.size() / 3, 3}, "m");
       s.write("connectivity", connectivity, {q, 2}, "");
-      s.write("box_nodes", box, {8, 3}, "m");
+      s.write("point_connectivity", points, {points.size()}, "");
+      s.write("cell_nodes", box, {8, 3}, "m");
       counts.push_back({ids.size(), q, nodes.size() / 3});
       summary.contacts += q;
     }
@@ -131,62 +251,94 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
     out.commit();
   }
 
+  const std::string xdmf_name = xdmf.filename().string();
   std::string x = "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
                   "<!-- Written by gt-xdmf from " + html_escape(triax_ref) +
                   " (read in place) and " + html_escape(sidecar_ref) +
-                  " (contact connectivity and image nodes). Open in ParaView with the XDMF3 reader; "
-                  "Point Gaussian or Glyph (scale by radius) draws the particles. -->\n"
-                  "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n  <Domain>\n"
-                  "    <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (std::size_t k = 0; k < snapshots.size(); ++k) {
-    const auto& info = snapshots[k];
-    const Counts& c = counts[k];
-    const std::string name = html_escape(info.name);
-    const std::string in_triax = triax_ref + ":/snapshots/" + info.name + "/";
-    const std::string in_side = sidecar_ref + ":/snapshots/" + info.name + "/";
-    const std::string p = std::to_string(c.particles), q = std::to_string(c.contacts);
-    const double t = options.time_value == "time" ? info.time : -info.strain;
-    x += "      <Grid Name=\"" + name + "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n";
-    x += "        <Time Value=\"" + real(t) + "\"/>\n";
-    x += "        <Information Name=\"strain_eps11\" Value=\"" + real(info.strain) + "\"/>\n";
-    x += "        <Information Name=\"step\" Value=\"" + std::to_string(info.step) + "\"/>\n";
-    x += "        <Information Name=\"time\" Value=\"" + real(info.time) + "\"/>\n";
-    const std::string in = "            ";
-    if (c.particles > 0) {
-      x += "        <Grid Name=\"particles\" GridType=\"Uniform\">\n";
-      x += "          <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + p + "\" NodesPerElement=\"1\"/>\n";
-      x += "          <Geometry GeometryType=\"XYZ\">\n" + data_item({p + " 3", "Float", 8, in_triax + "position"}, in) +
-           "          </Geometry>\n";
-      x += attribute("radius", "Scalar", "Node", {p, "Float", 8, in_triax + "radius"}, "          ");
-      x += attribute("velocity", "Vector", "Node", {p + " 3", "Float", 8, in_triax + "velocity"}, "          ");
-      x += attribute("angular_velocity", "Vector", "Node", {p + " 3", "Float", 8, in_triax + "angular_velocity"}, "          ");
-      x += attribute("id", "Scalar", "Node", {p, "Int", 8, in_triax + "id"}, "          ");
-      x += "        </Grid>\n";
-    }
-    if (c.contacts > 0) {
-      x += "        <Grid Name=\"contacts\" GridType=\"Uniform\">\n";
-      x += "          <Topology TopologyType=\"Polyline\" NumberOfElements=\"" + q + "\" NodesPerElement=\"2\">\n" +
-           data_item({q + " 2", "Int", 8, in_side + "connectivity"}, in) + "          </Topology>\n";
-      x += "          <Geometry GeometryType=\"XYZ\">\n" +
-           data_item({std::to_string(c.nodes) + " 3", "Float", 8, in_side + "nodes"}, in) + "          </Geometry>\n";
-      x += attribute("normal_force", "Scalar", "Cell", {q, "Float", 8, in_triax + "contact_normal_force"}, "          ");
-      x += attribute("tangential_force", "Vector", "Cell", {q + " 3", "Float", 8, in_triax + "contact_tangential_force"},
-                     "          ");
-      x += attribute("sliding", "Scalar", "Cell", {q, "UChar", 1, in_triax + "contact_sliding"}, "          ");
-      x += "        </Grid>\n";
-    }
-    x += "        <Grid Name=\"box\" GridType=\"Uniform\">\n";
-    x += "          <Topology TopologyType=\"Hexahedron\" NumberOfElements=\"1\">\n"
-         "            <DataItem Dimensions=\"1 8\" NumberType=\"Int\" Precision=\"8\" Format=\"XML\">0 1 2 3 4 5 6 7</DataItem>\n"
-         "          </Topology>\n";
-    x += "          <Geometry GeometryType=\"XYZ\">\n" + data_item({"8 3", "Float", 8, in_side + "box_nodes"}, in) +
+                  " (contact and vertex connectivity, image nodes, cell corners).\n"
+                  "     Three temporal grids with fixed names: particles (one vertex per particle: radius, velocity, "
+                  "angular_velocity, id), contacts (2-node lines: normal_force, tangential_force, sliding) and cell "
+                  "(the periodic cell's 12 edges as lines). Each time step carries axial_strain (-eps11), step and "
+                  "time as field data; the last time step is the end of the run (the final state).\n"
+                  "     Paths: the sidecar by file name (keep it beside this file), the triax file relative to this "
+                  "folder (" + html_escape(triax_ref) + "): move the run folder as a whole, not this folder alone.\n"
+                  "     Open with any of ParaView's XDMF readers, or run " + html_escape(summary.script.filename().string()) +
+                  " (spheres sized by radius, contacts coloured by normal force). -->\n"
+                  "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n  <Domain>\n";
+  const std::string in = "            ";
+  auto open_step = [&](std::size_t k, const std::string& name) {
+    const Frame& frame = frames[k];
+    const double t = options.time_value == "time" ? frame.time : -frame.strain;
+    std::string g = "      <Grid Name=\"" + name + "\" GridType=\"Uniform\">\n";
+    g += "        <Time Value=\"" + real(t) + "\"/>\n";
+    g += "        <Information Name=\"snapshot\" Value=\"" + html_escape(frame.name) + "\"/>\n";
+    return g;
+  };
+  auto step_fields = [&](std::size_t k) {
+    const Frame& frame = frames[k];
+    return field("axial_strain", "Float", real(-frame.strain), "          ") +
+           field("step", "Int", std::to_string(frame.step), "          ") +
+           field("time", "Float", real(frame.time), "          ");
+  };
+  auto side_path = [&](std::size_t k, const std::string& dataset) {
+    const Frame& frame = frames[k];
+    return sidecar_ref + ":/" + (frame.side_group == "final" ? std::string("final") : "snapshots/" + frame.name) + "/" +
+           dataset;
+  };
+  // particles
+  x += "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const Frame& frame = frames[k];
+    const std::string p = std::to_string(counts[k].particles);
+    if (counts[k].particles == 0) continue;
+    x += open_step(k, "particles");
+    x += "          <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + p + "\" NodesPerElement=\"1\">\n" +
+         data_item({p, "Int", 8, side_path(k, "point_connectivity")}, in) + "          </Topology>\n";
+    x += "          <Geometry GeometryType=\"XYZ\">\n" + data_item({p + " 3", "Float", 8, triax_ref + ":" + frame.positions}, in) +
          "          </Geometry>\n";
-    x += "        </Grid>\n";
-    x += "      </Grid>\n";
+    x += attribute("radius", "Scalar", "Node", {p, "Float", 8, triax_ref + ":" + frame.radius}, "          ");
+    x += attribute("velocity", "Vector", "Node", {p + " 3", "Float", 8, triax_ref + ":" + frame.velocity}, "          ");
+    x += attribute("angular_velocity", "Vector", "Node", {p + " 3", "Float", 8, triax_ref + ":" + frame.angular_velocity},
+                   "          ");
+    x += attribute("id", "Scalar", "Node", {p, "Int", 8, triax_ref + ":" + frame.id}, "          ");
+    x += step_fields(k) + "      </Grid>\n";
+  }
+  x += "    </Grid>\n";
+  // contacts (a time step without contacts has no contacts grid)
+  x += "    <Grid Name=\"contacts\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const Frame& frame = frames[k];
+    if (counts[k].contacts == 0) continue;
+    const std::string q = std::to_string(counts[k].contacts);
+    x += open_step(k, "contacts");
+    x += "          <Topology TopologyType=\"Polyline\" NumberOfElements=\"" + q + "\" NodesPerElement=\"2\">\n" +
+         data_item({q + " 2", "Int", 8, side_path(k, "connectivity")}, in) + "          </Topology>\n";
+    x += "          <Geometry GeometryType=\"XYZ\">\n" +
+         data_item({std::to_string(counts[k].nodes) + " 3", "Float", 8, side_path(k, "nodes")}, in) +
+         "          </Geometry>\n";
+    x += attribute("normal_force", "Scalar", "Cell", {q, "Float", 8, triax_ref + ":" + frame.normal_force}, "          ");
+    x += attribute("tangential_force", "Vector", "Cell", {q + " 3", "Float", 8, triax_ref + ":" + frame.tangential_force},
+                   "          ");
+    x += attribute("sliding", "Scalar", "Cell", {q, "UChar", 1, triax_ref + ":" + frame.sliding}, "          ");
+    x += step_fields(k) + "      </Grid>\n";
+  }
+  x += "    </Grid>\n";
+  // cell: the 12 edges of the parallelepiped, as lines (an outline that hides nothing)
+  x += "    <Grid Name=\"cell\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    x += open_step(k, "cell");
+    x += "          <Topology TopologyType=\"Polyline\" NumberOfElements=\"12\" NodesPerElement=\"2\">\n"
+         "            <DataItem Dimensions=\"12 2\" NumberType=\"Int\" Precision=\"8\" Format=\"XML\">"
+         "0 1 1 2 2 3 3 0 4 5 5 6 6 7 7 4 0 4 1 5 2 6 3 7</DataItem>\n"
+         "          </Topology>\n";
+    x += "          <Geometry GeometryType=\"XYZ\">\n" + data_item({"8 3", "Float", 8, side_path(k, "cell_nodes")}, in) +
+         "          </Geometry>\n";
+    x += step_fields(k) + "      </Grid>\n";
   }
   x += "    </Grid>\n  </Domain>\n</Xdmf>\n";
   io::write_text_atomically(xdmf, x);
-  summary.snapshots = snapshots.size();
+  io::write_text_atomically(summary.script, pvpython_script(xdmf_name));
+  summary.snapshots = frames.size();
   return summary;
 }
 

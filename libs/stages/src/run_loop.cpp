@@ -10,6 +10,7 @@
 #include <graintrace/contact/registry.hpp>
 #include <graintrace/core/error.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -73,25 +74,90 @@ Progress::Progress(std::string what, double total)
     : what_(std::move(what)), total_(total), terminal_(isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()), last_line_(start_) {}
 
-void Progress::update(double done, const std::string& status) {
+void ConvergenceEta::add(double seconds, const std::vector<Convergence>& measures) {
+  samples_.emplace_back(seconds, measures);
+  while (samples_.size() > window_) samples_.pop_front();
+}
+
+std::optional<double> ConvergenceEta::eta() const {
+  if (samples_.size() < 3) return std::nullopt;
+  const auto& now = samples_.back();
+  double latest = 0;
+  for (std::size_t m = 0; m < now.second.size(); ++m) {
+    const Convergence& c = now.second[m];
+    if (c.value < c.tolerance) continue;
+    // Least squares of ln(value) against seconds over the window.
+    double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
+    for (const auto& [t, measures] : samples_) {
+      if (m >= measures.size() || !(measures[m].value > 0) || !std::isfinite(measures[m].value)) return std::nullopt;
+      const double y = std::log(measures[m].value);
+      n += 1, st += t, sy += y, stt += t * t, sty += t * y;
+    }
+    const double denominator = n * stt - st * st;
+    if (!(denominator > 0)) return std::nullopt;
+    const double slope = (n * sty - st * sy) / denominator;  // d ln(value) / ds
+    if (!(slope < 0)) return std::nullopt;
+    latest = std::max(latest, (std::log(c.value) - std::log(c.tolerance)) / -slope);
+  }
+  return latest;
+}
+
+std::string ConvergenceEta::why_none() const {
+  if (eta()) return "";
+  if (samples_.size() < 3) return fmt::format("{} of 3 samples", samples_.size());
+  std::string rising;
+  for (std::size_t m = 0; m < samples_.back().second.size(); ++m) {
+    const Convergence& c = samples_.back().second[m];
+    if (c.value < c.tolerance) continue;
+    const Convergence& first = samples_.front().second[m];
+    if (!(c.value < first.value)) rising += (rising.empty() ? "" : ", ") + c.name;
+  }
+  return rising.empty() ? "not decreasing steadily" : rising + " not decreasing";
+}
+
+std::string describe_distances(const std::vector<Convergence>& measures) {
+  std::string out;
+  for (const auto& c : measures) {
+    out += (out.empty() ? "" : ", ") +
+           fmt::format("{} {:.2e} (tolerance {:.0e}, {})", c.name, c.value, c.tolerance,
+                       c.value < c.tolerance ? std::string("met") : fmt::format("{:.3g}x above", c.value / c.tolerance));
+  }
+  return out;
+}
+
+void Progress::emit(const std::string& line, bool due) {
   const auto now = std::chrono::steady_clock::now();
-  const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double since_line = std::chrono::duration<double>(now - last_line_).count();
+  if (terminal_) {
+    if (since_line < 0.5 && printed_) return;
+    std::fprintf(stderr, "\r%s\033[K", line.c_str());
+  } else {
+    if (!due && since_line < 30.0 && printed_) return;
+    spdlog::info("{}", line);
+  }
+  last_line_ = now;
+  printed_ = true;
+}
+
+void Progress::update(double done, const std::string& status) {
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double fraction = total_ > 0 ? std::min(1.0, done / total_) : 0.0;
   std::string eta = "?";
   if (fraction > 0 && fraction < 1) eta = fmt::format("{:.0f} s", elapsed * (1 - fraction) / fraction);
   const std::string line = fmt::format("{} {:5.1f}% | {} | elapsed {:.0f} s, ETA {}", what_, 100 * fraction, status, elapsed, eta);
-  if (terminal_) {
-    if (since_line < 0.5) return;
-    std::fprintf(stderr, "\r%s\033[K", line.c_str());
-    last_line_ = now;
-    return;
-  }
-  if (fraction - last_fraction_ >= 0.05 || since_line >= 30.0) {
-    spdlog::info("{}", line);
-    last_fraction_ = fraction;
-    last_line_ = now;
-  }
+  const bool due = fraction - last_fraction_ >= 0.05;
+  if (due && !terminal_) last_fraction_ = fraction;
+  emit(line, due);
+}
+
+void Progress::update_converging(const std::string& status, const std::vector<Convergence>& measures) {
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  convergence_.add(elapsed, measures);
+  const auto eta = convergence_.eta();
+  const std::string eta_text = eta ? fmt::format("ETA {:.0f} s (log-linear extrapolation to the tolerances)", *eta)
+                                   : "no ETA (" + convergence_.why_none() + ")";
+  emit(fmt::format("{} | {} | {} | elapsed {:.0f} s, {}", what_, status, describe_distances(measures), elapsed, eta_text),
+       false);
 }
 
 void log_timing(const dem::Simulation& simulation, std::size_t particles, std::int64_t steps, double wall_seconds,

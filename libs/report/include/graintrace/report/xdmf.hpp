@@ -1,7 +1,18 @@
 // gt-xdmf's library side: an XDMF 3 description of a triax file's snapshots so ParaView opens
-// each snapshot as a time step — particles as points (radius, velocity, angular velocity, id:
-// the Point Gaussian or Glyph filter draws spheres scaled by radius), contacts as 2-node
-// polylines carrying the normal and tangential forces, and the periodic box as a hexahedron.
+// each snapshot as a time step, and the final state (the end of the run) as the last one.
+// The Domain holds three temporal collections whose grids keep one name at every time step
+// (ParaView's block names stay put): "particles" (a Polyvertex with explicit connectivity,
+// one vertex per particle: radius, velocity, angular velocity, id; the Point Gaussian or
+// Glyph filter draws spheres scaled by radius), "contacts" (2-node polylines carrying the
+// normal and tangential forces and the sliding flag; absent at a time step without contacts)
+// and "cell" (the periodic cell's 12 edges as lines, an outline that hides nothing). Every
+// grid carries axial_strain (-eps11), step and time as field data (Center="Grid").
+//
+// Paths: the sidecar is referenced by file name (it must stay beside the XDMF) and the triax
+// file by a path relative to the XDMF's folder, so the run folder can move as a whole but the
+// XDMF's folder cannot move alone. Beside them, <stem>_paraview.py is a pvpython script that
+// opens the XDMF (found next to the script) with spheres sized by radius, contacts coloured
+// by normal force and the cell outline, at the last time step (--screenshot PATH saves a PNG).
 //
 // The triax file is read-only and referenced in place (relative path) for every per-particle
 // and per-contact array. What it does not hold goes into a small sidecar HDF5 file
@@ -9,7 +20,8 @@
 // positions followed by one image-shifted copy of the second particle of every contact that
 // crosses the periodic boundary (x_second + H n), and `connectivity` = row indices into
 // `nodes` (ids mapped to rows, so any row order works), so contact lines stay short;
-// `box_nodes` holds the 8 corners of the cell.
+// `point_connectivity` is 0..P-1 and `cell_nodes` the 8 corners of the cell; the final
+// state's arrays are under /final.
 #pragma once
 #include <filesystem>
 #include <string>
@@ -27,9 +39,11 @@ struct XdmfSummary {
   std::size_t contacts = 0;         ///< contact lines over all snapshots
   std::size_t image_nodes = 0;      ///< image-shifted nodes over all snapshots
   std::filesystem::path sidecar;    ///< the helper HDF5 file
+  std::filesystem::path script;     ///< the pvpython script (<stem>_paraview.py)
+  bool final_state = false;         ///< the final state is the last time step (later than every snapshot)
 };
 
-/// Writes `xdmf` (and its sidecar) for the snapshots of `triax`.
+/// Writes `xdmf`, its sidecar and the pvpython script for the snapshots of `triax`.
 XdmfSummary write_xdmf(const std::filesystem::path& triax, const std::filesystem::path& xdmf, const XdmfOptions& options,
                        const Provenance& provenance);
 

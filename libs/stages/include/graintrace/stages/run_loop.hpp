@@ -1,4 +1,5 @@
-// What a long simulation stage does around the kernel: progress with an ETA (a live line on a
+// What a long simulation stage does around the kernel: progress with an ETA (from the fraction of
+// a known amount of work, or extrapolated from convergence measures; a live line on a
 // terminal, a log line every few percent or half minute otherwise), the LAMMPS-style timing
 // breakdown at the end, and writing the final state file atomically.
 #pragma once
@@ -6,10 +7,45 @@
 #include <graintrace/dem/simulation.hpp>
 
 #include <chrono>
+#include <deque>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace graintrace::stages {
+
+/// One convergence measure of a stage that runs until its measures are under tolerances
+/// (gt-compact: pressure error, unbalanced-force ratio, kinetic/elastic energy).
+struct Convergence {
+  std::string name;  ///< as printed ("p error")
+  double value;      ///< now
+  double tolerance;  ///< converged when value < tolerance
+};
+
+/// The time left until every measure is under its tolerance, from the measures themselves:
+/// the log of each measure still above its tolerance is fitted by least squares against wall
+/// time over the last `window` samples and extrapolated to the log of its tolerance; the
+/// estimate is the latest of these. None while fewer than 3 samples are in, or while a
+/// measure above its tolerance is not decreasing (then no honest estimate exists).
+class ConvergenceEta {
+ public:
+  explicit ConvergenceEta(std::size_t window = 10) : window_(window) {}
+  /// Adds a sample taken `seconds` after the start.
+  void add(double seconds, const std::vector<Convergence>& measures);
+  /// Seconds left from the latest sample; nullopt when none can be given (see `why_none`).
+  [[nodiscard]] std::optional<double> eta() const;
+  /// Why eta() has no value ("" when it has one).
+  [[nodiscard]] std::string why_none() const;
+
+ private:
+  std::size_t window_;
+  std::deque<std::pair<double, std::vector<Convergence>>> samples_;
+};
+
+/// "p error 3.1e-02 (tolerance 1e-02, 3.1x above)", one per measure, comma-separated.
+[[nodiscard]] std::string describe_distances(const std::vector<Convergence>& measures);
 
 class Progress {
  public:
@@ -17,8 +53,15 @@ class Progress {
   Progress(std::string what, double total);
   /// Reports `done` units with a status text; prints only when due.
   void update(double done, const std::string& status);
+  /// For a stage that stops on convergence, not after a known amount of work: the line shows
+  /// `status`, the distance of each measure to its tolerance and ConvergenceEta's estimate
+  /// (or none, and why); no percentage.
+  void update_converging(const std::string& status, const std::vector<Convergence>& measures);
 
  private:
+  void emit(const std::string& line, bool due);
+  ConvergenceEta convergence_;
+  bool printed_ = false;
   std::string what_;
   double total_;
   bool terminal_;
