@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "graintrace/io/particles.hpp"
 #include "graintrace/report/document.hpp"
@@ -389,4 +392,86 @@ TEST_F(GtReport, ReadsRealGtJournalOutputAndChecksItsProvenance) {
   EXPECT_TRUE(contains(md, "| real_journal.h5 | jt.h5 |"));
   EXPECT_TRUE(contains(md, "| yes: jt.h5 |"));
   EXPECT_TRUE(contains(md, "| strong_reference_strain | 0.0015 |"));
+}
+
+namespace {
+
+// A headless Chromium on this machine: $GT_CHROMIUM, else chromium, chromium-browser or
+// google-chrome on PATH ("" none).
+std::string find_chromium() {
+  if (const char* given = std::getenv("GT_CHROMIUM"); given != nullptr && *given != '\0') return given;
+  for (const char* name : {"chromium", "chromium-browser", "google-chrome"}) {
+    const std::string probe = std::string("command -v ") + name + " > /dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) return name;
+  }
+  return "";
+}
+
+// Appended to a copy of the page: after load, writes what a reader at 1280 px would meet.
+constexpr const char* k_browser_check = R"(<script>
+window.addEventListener('load', () => {
+  const d = document.documentElement;
+  const broken = [...document.images].filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.getAttribute('src'));
+  const anchors = [...document.querySelectorAll('a[href^="#"]')]
+      .filter(a => !document.getElementById(a.getAttribute('href').slice(1))).map(a => a.getAttribute('href'));
+  const wide = [...document.querySelectorAll('table,pre,figure,nav')]
+      .filter(e => e.getBoundingClientRect().right > d.clientWidth + 1).map(e => e.tagName);
+  const out = document.createElement('pre');
+  out.id = 'gt-check';
+  out.textContent = 'GT-CHECK viewport=' + window.innerWidth + ' client=' + d.clientWidth + ' scroll=' + d.scrollWidth +
+      ' images=' + document.images.length + ' broken=[' + broken.join(' ') + '] anchors=[' + anchors.join(' ') +
+      '] wide=[' + wide.join(' ') + '] END';
+  document.body.appendChild(out);
+});
+</script>
+)";
+
+}  // namespace
+
+// Issue 14 §3, in a real browser (skipped without Chromium): at 1280 px the page does not
+// scroll sideways (hash cells break), every image loads, every in-page link has its target
+// and every relative link names a file that exists.
+TEST_F(GtReport, HeadlessChromiumShowsNoSideScrollNoBrokenImagesOrLinks) {
+  const std::string chromium = find_chromium();
+  if (chromium.empty())
+    GTEST_SKIP() << "headless Chromium not found (chromium, chromium-browser or google-chrome on PATH, or set "
+                    "GT_CHROMIUM): the report was not checked in a browser (apt-get install chromium to run this)";
+  const auto r = run_program(
+      "gt-report -i graph.h5 -i triax.h5 -i kinematics.h5 -i compacted.h5 -i journal.h5 -o browser/index.html");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string html = read_text(scratch("browser/index.html"));
+  // Relative links (figures, CSV) name files that exist beside the page.
+  for (std::size_t at = html.find("href=\""); at != std::string::npos; at = html.find("href=\"", at + 1)) {
+    const std::string target = html.substr(at + 6, html.find('"', at + 6) - at - 6);
+    if (target.empty() || target.front() == '#' || target.find("://") != std::string::npos) continue;
+    EXPECT_TRUE(std::filesystem::is_regular_file(scratch("browser") / target)) << "broken link " << target;
+  }
+  html.insert(html.rfind("</body>"), k_browser_check);
+  { std::ofstream(scratch("browser/check.html")) << html; }
+  const std::string profile = (scratch("browser") / ".chromium-profile").string();
+  const std::string command = "timeout 60 " + chromium +
+                              " --headless --no-sandbox --disable-gpu --disable-background-networking "
+                              "--disable-component-update --disable-sync --no-first-run --hide-scrollbars "
+                              "--user-data-dir=" + profile + " --window-size=1280,900 --virtual-time-budget=5000 "
+                              "--dump-dom file://" + scratch("browser/check.html").string() + " > " +
+                              scratch("browser.dom").string() + " 2> " + scratch("browser.err").string();
+  const int status = std::system(command.c_str());
+  std::filesystem::remove_all(profile);
+  std::filesystem::remove(scratch("browser/check.html"));
+  ASSERT_EQ(status, 0) << command << "\n" << read_text(scratch("browser.err"));
+  const std::string dom = read_text(scratch("browser.dom"));
+  const auto begin = dom.find("GT-CHECK"), end = dom.find(" END", begin);
+  ASSERT_NE(begin, std::string::npos) << "the check script did not run:\n" << dom.substr(0, 2000);
+  const std::string check = dom.substr(begin, end - begin);
+  SCOPED_TRACE(check);
+  auto value = [&](const std::string& key) {
+    const auto at = check.find(" " + key + "=");
+    return check.substr(at + key.size() + 2, check.find(' ', at + key.size() + 2) - at - key.size() - 2);
+  };
+  EXPECT_EQ(value("viewport"), "1280");
+  EXPECT_LE(std::stoi(value("scroll")), std::stoi(value("client"))) << "the page scrolls sideways at 1280 px";
+  EXPECT_NE(check.find("broken=[]"), std::string::npos) << "images that did not load";
+  EXPECT_NE(check.find("anchors=[]"), std::string::npos) << "in-page links without a target";
+  EXPECT_NE(check.find("wide=[]"), std::string::npos) << "blocks wider than the page";
+  if (report::Plotter("gnuplot").available()) EXPECT_GT(std::stoi(value("images")), 0);
 }

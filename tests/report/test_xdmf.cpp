@@ -6,6 +6,9 @@
 // pvpython script is written, and the triax file is left untouched.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -181,4 +184,41 @@ TEST(GtXdmf, FileWithoutSnapshotsIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(scratch("nosnap.xdmf")));
   EXPECT_FALSE(std::filesystem::exists(scratch("nosnap.xdmf.h5")));
   EXPECT_FALSE(std::filesystem::exists(scratch("nosnap_paraview.py")));
+}
+
+// Issue 14 §2 (skipped without pvpython): ParaView reads the three named blocks, the
+// particles have one vertex cell each at the last time step, and the shipped script runs
+// and saves a screenshot.
+TEST(GtXdmf, PvpythonOpensTheNamedBlocksAndRunsTheShippedScript) {
+  const char* given = std::getenv("GT_PVPYTHON");
+  const std::string pvpython = given != nullptr && *given != '\0' ? given : "pvpython";
+  if (std::system(("command -v " + pvpython + " > /dev/null 2>&1").c_str()) != 0)
+    GTEST_SKIP() << "pvpython (ParaView's Python) not found on PATH (or set GT_PVPYTHON): the XDMF was not opened in "
+                    "ParaView";
+  fixture::TriaxFixture f;
+  f.snapshots = {snapshot("0a", -0.001, 100, 0.0), snapshot("0b", -0.0011, 110, 0.01)};
+  fixture::write_triax(scratch("pv.h5"), f);
+  ASSERT_EQ(run_program("gt-xdmf -i pv.h5 -o pvview/pv.xdmf").exit_code, 0);
+  std::ofstream(scratch("pvview/check.py")) << R"(import sys
+from paraview.simple import *
+from paraview import servermanager
+reader = Xdmf3ReaderT(FileName=[sys.argv[1]])
+reader.UpdatePipelineInformation()
+reader.UpdatePipeline(max(reader.TimestepValues))
+data = servermanager.Fetch(reader)
+names = [data.GetMetaData(i).Get(data.NAME()) for i in range(data.GetNumberOfBlocks())]
+assert names == ['particles', 'contacts', 'cell'], names
+particles = data.GetBlock(0)
+assert particles.GetNumberOfPoints() == 8 and particles.GetNumberOfCells() == 8, particles
+assert particles.GetFieldData().GetArray('step') is not None
+print('GT-PV-OK')
+)";
+  const std::string folder = scratch("pvview").string();
+  const std::string check = "cd " + folder + " && timeout 120 " + pvpython + " check.py pv.xdmf > check.out 2>&1";
+  EXPECT_EQ(std::system(check.c_str()), 0) << read_text(scratch("pvview/check.out"));
+  EXPECT_NE(read_text(scratch("pvview/check.out")).find("GT-PV-OK"), std::string::npos);
+  const std::string shot = "cd / && timeout 120 " + pvpython + " " + folder + "/pv_paraview.py --screenshot " + folder +
+                           "/shot.png > " + folder + "/shot.out 2>&1";
+  EXPECT_EQ(std::system(shot.c_str()), 0) << read_text(scratch("pvview/shot.out"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(scratch("pvview/shot.png")));
 }
