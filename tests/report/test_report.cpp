@@ -452,7 +452,7 @@ TEST_F(GtReport, HeadlessChromiumShowsNoSideScrollNoBrokenImagesOrLinks) {
   const std::string command = "timeout 60 " + chromium +
                               " --headless --no-sandbox --disable-gpu --disable-background-networking "
                               "--disable-component-update --disable-sync --no-first-run --hide-scrollbars "
-                              "--user-data-dir=" + profile + " --window-size=1280,900 --virtual-time-budget=5000 "
+                              "--user-data-dir=" + profile + " --window-size=1280,900 --virtual-time-budget=2000 "
                               "--dump-dom file://" + scratch("browser/check.html").string() + " > " +
                               scratch("browser.dom").string() + " 2> " + scratch("browser.err").string();
   const int status = std::system(command.c_str());
@@ -460,8 +460,8 @@ TEST_F(GtReport, HeadlessChromiumShowsNoSideScrollNoBrokenImagesOrLinks) {
   std::filesystem::remove(scratch("browser/check.html"));
   ASSERT_EQ(status, 0) << command << "\n" << read_text(scratch("browser.err"));
   const std::string dom = read_text(scratch("browser.dom"));
-  const auto begin = dom.find("GT-CHECK"), end = dom.find(" END", begin);
-  ASSERT_NE(begin, std::string::npos) << "the check script did not run:\n" << dom.substr(0, 2000);
+  const auto begin = dom.find("<pre id=\"gt-check\">GT-CHECK") + 19, end = dom.find(" END", begin);
+  ASSERT_NE(dom.find("<pre id=\"gt-check\">"), std::string::npos) << "the check script did not run:\n" << dom.substr(0, 2000);
   const std::string check = dom.substr(begin, end - begin);
   SCOPED_TRACE(check);
   auto value = [&](const std::string& key) {
@@ -473,5 +473,7 @@ TEST_F(GtReport, HeadlessChromiumShowsNoSideScrollNoBrokenImagesOrLinks) {
   EXPECT_NE(check.find("broken=[]"), std::string::npos) << "images that did not load";
   EXPECT_NE(check.find("anchors=[]"), std::string::npos) << "in-page links without a target";
   EXPECT_NE(check.find("wide=[]"), std::string::npos) << "blocks wider than the page";
-  if (report::Plotter("gnuplot").available()) EXPECT_GT(std::stoi(value("images")), 0);
+  if (report::Plotter("gnuplot").available()) {
+    EXPECT_GT(std::stoi(value("images")), 0);
+  }
 }
