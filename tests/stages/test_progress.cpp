@@ -46,5 +46,5 @@ TEST(ConvergenceEta, AllMetIsZeroAndDistancesArePrinted) {
   ASSERT_TRUE(eta.eta().has_value());
   EXPECT_EQ(*eta.eta(), 0.0);
   const std::vector<Convergence> m = {{"p error", 0.031, 0.01}, {"Ek/Ee", 5e-4, 1e-3}};
-  EXPECT_EQ(describe_distances(m), "p error 3.10e-02 (tolerance 1e-02, 3.1x above), Ek/Ee 5.00e-04 (tolerance 1e-03, met)");
+  EXPECT_EQ(describe_distances(m), "p error 3.10e-02 > 1e-02 (3.1x), Ek/Ee 5.00e-04 < 1e-03 met");
 }

@@ -119,8 +119,9 @@ std::string describe_distances(const std::vector<Convergence>& measures) {
   std::string out;
   for (const auto& c : measures) {
     out += (out.empty() ? "" : ", ") +
-           fmt::format("{} {:.2e} (tolerance {:.0e}, {})", c.name, c.value, c.tolerance,
-                       c.value < c.tolerance ? std::string("met") : fmt::format("{:.3g}x above", c.value / c.tolerance));
+           (c.value < c.tolerance ? fmt::format("{} {:.2e} < {:.0e} met", c.name, c.value, c.tolerance)
+                                  : fmt::format("{} {:.2e} > {:.0e} ({:.3g}x)", c.name, c.value, c.tolerance,
+                                                c.value / c.tolerance));
   }
   return out;
 }
@@ -154,7 +155,7 @@ void Progress::update_converging(const std::string& status, const std::vector<Co
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   convergence_.add(elapsed, measures);
   const auto eta = convergence_.eta();
-  const std::string eta_text = eta ? fmt::format("ETA {:.0f} s (log-linear extrapolation to the tolerances)", *eta)
+  const std::string eta_text = eta ? fmt::format("ETA {:.0f} s (extrapolated from the measures)", *eta)
                                    : "no ETA (" + convergence_.why_none() + ")";
   emit(fmt::format("{} | {} | {} | elapsed {:.0f} s, {}", what_, status, describe_distances(measures), elapsed, eta_text),
        false);

@@ -44,7 +44,7 @@ class ConvergenceEta {
   std::deque<std::pair<double, std::vector<Convergence>>> samples_;
 };
 
-/// "p error 3.1e-02 (tolerance 1e-02, 3.1x above)", one per measure, comma-separated.
+/// "p error 3.10e-02 > 1e-02 (3.1x)" or "Ek/Ee 5.00e-04 < 1e-03 met", one per measure, comma-separated.
 [[nodiscard]] std::string describe_distances(const std::vector<Convergence>& measures);
 
 class Progress {
