@@ -37,7 +37,16 @@ TEST(ConvergenceEta, NoneWhileAMeasureIsNotDecreasingOrTooFewSamples) {
   eta.add(2, {{"unbalanced", 0.6, 1e-2}});
   eta.add(3, {{"unbalanced", 0.7, 1e-2}});
   EXPECT_FALSE(eta.eta().has_value());
-  EXPECT_EQ(eta.why_none(), "unbalanced not decreasing");
+  EXPECT_EQ(eta.why_none(), "unbalanced not falling by 10 % over the last 4 samples");
+}
+
+TEST(ConvergenceEta, NoneForASaturatedMeasure) {
+  // The pressure error of a gas-like packing: 0.999, 0.998, 0.997 ... would extrapolate to
+  // days; it falls by far less than 10 % over the window, so no estimate is given.
+  ConvergenceEta eta;
+  for (int t = 0; t < 5; ++t) eta.add(t, {{"p error", 0.999 - 0.001 * t, 1e-2}});
+  EXPECT_FALSE(eta.eta().has_value());
+  EXPECT_EQ(eta.why_none(), "p error not falling by 10 % over the last 5 samples");
 }
 
 TEST(ConvergenceEta, AllMetIsZeroAndDistancesArePrinted) {

@@ -79,25 +79,40 @@ void ConvergenceEta::add(double seconds, const std::vector<Convergence>& measure
   while (samples_.size() > window_) samples_.pop_front();
 }
 
+namespace {
+
+// d ln(value) / ds of measure `m` by least squares over the samples; nullopt when it cannot be
+// fitted (a value not positive or not finite, or all samples at one time).
+template <class Samples>
+std::optional<double> log_slope(const Samples& samples, std::size_t m) {
+  double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
+  for (const auto& [t, measures] : samples) {
+    if (m >= measures.size() || !(measures[m].value > 0) || !std::isfinite(measures[m].value)) return std::nullopt;
+    const double y = std::log(measures[m].value);
+    n += 1, st += t, sy += y, stt += t * t, sty += t * y;
+  }
+  const double denominator = n * stt - st * st;
+  if (!(denominator > 0)) return std::nullopt;
+  return (n * sty - st * sy) / denominator;
+}
+
+// A measure counts as converging when its fit falls by at least 10 % over the window: a
+// saturated measure (the pressure error near 1 while the packing is still a gas) gives none.
+constexpr double k_min_log_drop = 0.09531017980432486;  // ln 1.1
+
+}  // namespace
+
 std::optional<double> ConvergenceEta::eta() const {
   if (samples_.size() < 3) return std::nullopt;
   const auto& now = samples_.back();
+  const double span = now.first - samples_.front().first;
   double latest = 0;
   for (std::size_t m = 0; m < now.second.size(); ++m) {
     const Convergence& c = now.second[m];
     if (c.value < c.tolerance) continue;
-    // Least squares of ln(value) against seconds over the window.
-    double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
-    for (const auto& [t, measures] : samples_) {
-      if (m >= measures.size() || !(measures[m].value > 0) || !std::isfinite(measures[m].value)) return std::nullopt;
-      const double y = std::log(measures[m].value);
-      n += 1, st += t, sy += y, stt += t * t, sty += t * y;
-    }
-    const double denominator = n * stt - st * st;
-    if (!(denominator > 0)) return std::nullopt;
-    const double slope = (n * sty - st * sy) / denominator;  // d ln(value) / ds
-    if (!(slope < 0)) return std::nullopt;
-    latest = std::max(latest, (std::log(c.value) - std::log(c.tolerance)) / -slope);
+    const auto slope = log_slope(samples_, m);
+    if (!slope || !(-*slope * span >= k_min_log_drop)) return std::nullopt;
+    latest = std::max(latest, (std::log(c.value) - std::log(c.tolerance)) / -*slope);
   }
   return latest;
 }
@@ -105,14 +120,15 @@ std::optional<double> ConvergenceEta::eta() const {
 std::string ConvergenceEta::why_none() const {
   if (eta()) return "";
   if (samples_.size() < 3) return fmt::format("{} of 3 samples", samples_.size());
-  std::string rising;
+  const double span = samples_.back().first - samples_.front().first;
+  std::string stalled;
   for (std::size_t m = 0; m < samples_.back().second.size(); ++m) {
     const Convergence& c = samples_.back().second[m];
     if (c.value < c.tolerance) continue;
-    const Convergence& first = samples_.front().second[m];
-    if (!(c.value < first.value)) rising += (rising.empty() ? "" : ", ") + c.name;
+    const auto slope = log_slope(samples_, m);
+    if (!slope || !(-*slope * span >= k_min_log_drop)) stalled += (stalled.empty() ? "" : ", ") + c.name;
   }
-  return rising.empty() ? "not decreasing steadily" : rising + " not decreasing";
+  return fmt::format("{} not falling by 10 % over the last {} samples", stalled, samples_.size());
 }
 
 std::string describe_distances(const std::vector<Convergence>& measures) {

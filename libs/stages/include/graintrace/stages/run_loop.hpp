@@ -28,7 +28,8 @@ struct Convergence {
 /// the log of each measure still above its tolerance is fitted by least squares against wall
 /// time over the last `window` samples and extrapolated to the log of its tolerance; the
 /// estimate is the latest of these. None while fewer than 3 samples are in, or while a
-/// measure above its tolerance is not decreasing (then no honest estimate exists).
+/// measure above its tolerance does not fall by at least 10 % over the window (then no
+/// honest estimate exists: e.g. the pressure error stays near 1 while the packing is a gas).
 class ConvergenceEta {
  public:
   explicit ConvergenceEta(std::size_t window = 10) : window_(window) {}
