@@ -102,7 +102,9 @@ TEST(GtXdmf, ReferencesExistWithDeclaredDimensions) {
       EXPECT_EQ(std::stod(fields.at("time")), t);
       ASSERT_EQ(topology.size(), 1u);
       ASSERT_EQ(topology[0]->children.size(), 1u) << "explicit connectivity";
-      if (k == 0) EXPECT_EQ(topology[0]->attributes.at("TopologyType"), "Polyvertex");
+      if (k == 0) {
+        EXPECT_EQ(topology[0]->attributes.at("TopologyType"), "Polyvertex");
+      }
       if (k == 2) {  // the cell as an outline of 12 lines, never a solid
         EXPECT_EQ(topology[0]->attributes.at("TopologyType"), "Polyline");
         EXPECT_EQ(topology[0]->attributes.at("NumberOfElements"), "12");
