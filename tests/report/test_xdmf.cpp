@@ -216,10 +216,10 @@ assert particles.GetFieldData().GetArray('step') is not None
 print('GT-PV-OK')
 )";
   const std::string folder = scratch("pvview").string();
-  const std::string check = "cd " + folder + " && timeout 120 " + pvpython + " check.py pv.xdmf > check.out 2>&1";
+  const std::string check = "cd " + folder + " && timeout 120 " + pvpython + " check.py " + folder + "/pv.xdmf > check.out 2>&1";  // absolute: Xdmf3Reader* mis-joins a bare relative name
   EXPECT_EQ(std::system(check.c_str()), 0) << read_text(scratch("pvview/check.out"));
   EXPECT_NE(read_text(scratch("pvview/check.out")).find("GT-PV-OK"), std::string::npos);
-  const std::string shot = "cd / && timeout 120 " + pvpython + " " + folder + "/pv_paraview.py --screenshot " + folder +
+  const std::string shot = "cd / && timeout 120 " + pvpython + " --force-offscreen-rendering " + folder + "/pv_paraview.py --screenshot " + folder +
                            "/shot.png > " + folder + "/shot.out 2>&1";
   EXPECT_EQ(std::system(shot.c_str()), 0) << read_text(scratch("pvview/shot.out"));
   EXPECT_TRUE(std::filesystem::is_regular_file(scratch("pvview/shot.png")));
