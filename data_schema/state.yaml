@@ -17,7 +17,10 @@ description: >
   /contact_law records the law the state was made with: attribute `model` (a registry name)
   and every parameter of that model and of the damping terms by name (parameter, value, SI);
   a later stage inherits it and refuses a different one unless told (contact_override). /simulation records step, time, the stage that wrote the state and the
-  contact model in force.
+  contact model in force. /compaction (written by gt-compact only) records how the state was
+  made: attributes target_void_ratio (0: none), compaction_friction (the friction the packing
+  reached its void ratio under; the law's friction when no target was set or the packing met it
+  there), and the void ratio and coordination numbers (with / without rattlers) it ended with.
 dimensions:
   C: contacts
   W: doubles in one contact's history record (the model's)

@@ -3,6 +3,17 @@
 // kinetic/elastic energy ratio are all under tolerance. With mode: fixed the cell stays put and
 // the scene runs for a number of steps (small hand-made scenes: impacts, relaxations).
 // Writes a state file (data_schema/state.yaml) with the contact history.
+//
+// With target_void_ratio the packing is made denser than it settles at the law's friction by
+// the protocol of YADE's triaxial examples (friction lowered until the target porosity): the
+// servo compacts at the law's friction; each time the packing settles at the target pressure
+// with a void ratio above the target, the friction of the compaction is multiplied by
+// friction_reduction and the packing, no longer in equilibrium, rearranges into a denser one
+// under the same pressure; the moment its void ratio reaches the target, the law's friction is
+// restored and the packing re-equilibrated. The search is monotone (the packing only gets
+// denser) and one run; the friction it used is recorded in /compaction. A target the packing
+// is already below at the law's friction, or above at min_compaction_friction, is out of reach
+// (exit 3).
 #include <graintrace/core/app.hpp>
 #include <graintrace/core/error.hpp>
 #include <graintrace/dem/diagnostics.hpp>
@@ -20,6 +31,16 @@
 
 using namespace graintrace;
 
+namespace {
+/// gt-compact's friction search (see the top of this file).
+struct CompactionSearch {
+  double friction;             ///< compaction friction in force
+  bool reached;                ///< target reached (or none set): the law's friction is back
+  double used_friction = 0;    ///< compaction friction at that moment
+  std::int64_t changed_at = 0; ///< step of the last friction change
+};
+}  // namespace
+
 int main(int argc, char** argv) {
   AppSpec spec;
   spec.name = "gt-compact";
@@ -35,6 +56,16 @@ int main(int argc, char** argv) {
             Range::positive())
       .real("relaxation_time", 2.0e-5, "s", "servo: time over which the stress error is removed", Range::positive())
       .real("max_strain_rate", 100.0, "s-1", "servo: bound on |L_ii| (fast while the packing is a gas)", Range::positive(1e4))
+      .real("target_void_ratio", 0.0, "1",
+            "void ratio to reach at target_pressure by lowering the compaction friction (0: none, compact at the "
+            "law's friction; paper: 0.576 spheres, 0.706 clusters)",
+            Range::closed(0, 10))
+      .real("void_ratio_tolerance", 0.003, "1", "accepted |e - target_void_ratio| at the end", Range::positive(1))
+      .real("friction_reduction", 0.8, "1",
+            "factor on the compaction friction each time the packing settles above target_void_ratio",
+            Range::open(0, 1))
+      .real("min_compaction_friction", 0.005, "1",
+            "the lowest compaction friction tried before target_void_ratio is declared out of reach", Range::positive(1))
       .integer("check_interval", 2000, "", "steps between convergence checks and progress lines",
                Range::closed(1, std::numeric_limits<double>::infinity()))
       .integer("max_steps", 20000000, "", "give up (exit 3) after this many steps without converging",
@@ -69,11 +100,33 @@ int main(int argc, char** argv) {
       system.cell.set_velocity_gradient(geom::Mat3::Zero());
     }
     const std::int64_t first_step = system.step;
+    // The friction search (target_void_ratio): the compaction friction in force and whether the
+    // target has been reached (law friction restored). Both travel in checkpoints.
+    const double target_e = params.real("target_void_ratio");
+    const double law_friction = system.law.value("friction");
+    CompactionSearch search{law_friction, target_e <= 0, law_friction, system.step};
     // Resume from a checkpoint of this very run; write one every checkpoint_minutes.
     stages::Checkpointer checkpoints(context.output, context.provenance, params.real("checkpoint_minutes"));
-    if (context.resume) (void)checkpoints.resume(simulation, [](const io::Group&) {});
+    if (context.resume)
+      (void)checkpoints.resume(simulation, [&](const io::Group& records) {
+        search.friction = records.real_attribute("compaction_friction");
+        search.reached = records.integer_attribute("target_reached") != 0;
+        search.used_friction = records.real_attribute("used_friction");
+        search.changed_at = records.integer_attribute("friction_changed_at");
+      });
     auto maybe_checkpoint = [&] {
-      if (checkpoints.due()) checkpoints.write(simulation, 0, [](const io::Group&) {});
+      if (checkpoints.due())
+        checkpoints.write(simulation, 0, [&](const io::Group& records) {
+          records.set_attribute("compaction_friction", search.friction);
+          records.set_attribute("target_reached", std::int64_t{search.reached ? 1 : 0});
+          records.set_attribute("used_friction", search.used_friction);
+          records.set_attribute("friction_changed_at", search.changed_at);
+        });
+    };
+    auto set_friction = [&](double mu) {
+      system.law.values.at("friction") = mu;
+      search.friction = mu;
+      search.changed_at = system.step;
     };
     stages::Progress progress("compact", mode == "servo" ? max_steps : params.integer("steps"));
     dem::Diagnostics d;
@@ -90,26 +143,76 @@ int main(int argc, char** argv) {
                                           d.translational_kinetic_energy + d.rotational_kinetic_energy));
       }
     } else {
+      const double solid_volume = dem::compute_diagnostics(system).solid_volume;
       while (system.step - first_step < max_steps) {
-        simulation.step(check_interval);
-        maybe_checkpoint();
+        // Under a lowered friction the packing collapses into a denser one within a few thousand
+        // steps: watch its void ratio (the cell volume: no force sums) every k_watch steps and
+        // restore the law's friction the moment it reaches the target.
+        constexpr std::int64_t k_watch = 50;
+        for (std::int64_t done = 0; done < check_interval;) {
+          const bool watching = !search.reached && search.friction < law_friction;
+          const std::int64_t n = watching ? std::min(k_watch, check_interval - done) : check_interval - done;
+          simulation.step(n);
+          done += n;
+          const double e = (system.cell.volume() - solid_volume) / solid_volume;
+          if (watching && e <= target_e) {
+            spdlog::info("void ratio {:.4f} reached the target {:.4f} at compaction friction {:.4g} (step {}); "
+                         "friction {:.4g} restored, re-equilibrating",
+                         e, target_e, search.friction, system.step - first_step, law_friction);
+            search.used_friction = search.friction;
+            set_friction(law_friction);
+            search.reached = true;
+          }
+        }
         d = dem::compute_diagnostics(system);
         const double error = std::abs(d.pressure - target) / target;
+        const bool load_bearing = d.rattler_count < static_cast<std::int64_t>(system.particles.size());
+        maybe_checkpoint();
         // No percentage of max_steps: the run ends on convergence, so the line gives the distance
         // of each measure to its tolerance and an ETA extrapolated from them (or none).
         progress.update_converging(
-            fmt::format("step {}, p {:.4g} Pa, e {:.4f}, Z {:.2f} (no rattlers)", system.step - first_step, d.pressure,
-                        d.void_ratio, d.coordination_no_rattlers),
+            fmt::format("step {}, p {:.4g} Pa, e {:.4f}, Z {:.2f} (no rattlers), friction {:.3g}",
+                        system.step - first_step, d.pressure, d.void_ratio, d.coordination_no_rattlers,
+                        search.friction),
             {{"p error", error, params.real("pressure_tolerance")},
              {"unbalanced", d.unbalanced_force_ratio, params.real("unbalanced_tolerance")},
              {"Ek/Ee", d.kinetic_to_elastic, params.real("kinetic_tolerance")}});
-        const bool load_bearing = d.rattler_count < static_cast<std::int64_t>(system.particles.size());
-        if (load_bearing && error < params.real("pressure_tolerance") &&
-            d.unbalanced_force_ratio < params.real("unbalanced_tolerance") &&
-            d.kinetic_to_elastic < params.real("kinetic_tolerance")) {
+        // A packing gets k_respond check intervals to respond to a lowered friction before it
+        // counts as settled under it (in the first ones after the change it may not have moved).
+        constexpr std::int64_t k_respond = 5;
+        if (!(load_bearing && system.step - search.changed_at >= k_respond * check_interval &&
+              error < params.real("pressure_tolerance") &&
+              d.unbalanced_force_ratio < params.real("unbalanced_tolerance") &&
+              d.kinetic_to_elastic < params.real("kinetic_tolerance")))
+          continue;
+        // Settled at the target pressure under the friction in force.
+        if (search.reached) {
           converged = true;
           break;
         }
+        if (d.void_ratio <= target_e + params.real("void_ratio_tolerance")) {
+          search.used_friction = search.friction;
+          search.reached = true;
+          if (search.friction == law_friction) {
+            converged = true;
+            break;
+          }
+          spdlog::info("settled at void ratio {:.4f}, within tolerance of the target {:.4f}, at compaction friction "
+                       "{:.4g} (step {}); friction {:.4g} restored, re-equilibrating",
+                       d.void_ratio, target_e, search.friction, system.step - first_step, law_friction);
+          set_friction(law_friction);
+          continue;
+        }
+        if (search.friction * params.real("friction_reduction") < params.real("min_compaction_friction"))
+          throw numerical_failure(fmt::format(
+              "key 'target_void_ratio' = {:.4g} is out of reach: at compaction friction {:.3g} (key "
+              "'min_compaction_friction' = {:.3g}) the packing settles at void ratio {:.4f} under {:.4g} Pa",
+              target_e, search.friction, params.real("min_compaction_friction"), d.void_ratio, d.pressure));
+        spdlog::info("settled at void ratio {:.4f} > target {:.4f} with compaction friction {:.4g} (step {}); "
+                     "lowering it to {:.4g}",
+                     d.void_ratio, target_e, search.friction, system.step - first_step,
+                     search.friction * params.real("friction_reduction"));
+        set_friction(search.friction * params.real("friction_reduction"));
       }
     }
     if (!converged)
@@ -123,8 +226,25 @@ int main(int argc, char** argv) {
                  "unbalanced {:.2e}, kinetic/elastic {:.2e} after {} steps",
                  d.pressure, d.deviator_stress, d.void_ratio, d.coordination, d.coordination_no_rattlers,
                  d.unbalanced_force_ratio, d.kinetic_to_elastic, system.step - first_step);
+    if (target_e > 0 && std::abs(d.void_ratio - target_e) > params.real("void_ratio_tolerance"))
+      throw numerical_failure(fmt::format(
+          "key 'target_void_ratio' = {:.4g} is out of reach: the packing settles at void ratio {:.4f} (compaction "
+          "friction {:.3g}, law friction {:.3g}), outside key 'void_ratio_tolerance' = {:.3g}{}",
+          target_e, d.void_ratio, search.used_friction, law_friction,
+          params.real("void_ratio_tolerance"),
+          search.used_friction < law_friction ? " (it kept densifying after the friction was restored)"
+                         : " (denser than the target at the law's friction: a looser target needs another protocol)"));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    stages::write_state_file(context.output, system, system.cell.lattice(), "compact", context.provenance, wall);
+    stages::write_state_file(context.output, system, system.cell.lattice(), "compact", context.provenance, wall,
+                             [&](const io::Group& root) {
+                               const io::Group group = root.create_group("compaction");
+                               group.set_attribute("target_void_ratio", target_e);
+                               group.set_attribute("compaction_friction",
+                                                   search.used_friction);
+                               group.set_attribute("void_ratio", d.void_ratio);
+                               group.set_attribute("coordination", d.coordination);
+                               group.set_attribute("coordination_no_rattlers", d.coordination_no_rattlers);
+                             });
     checkpoints.remove();
     stages::log_timing(simulation, system.particles.size(), system.step - first_step, wall);
   });

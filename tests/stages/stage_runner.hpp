@@ -49,4 +49,10 @@ inline const std::string& compacted() {
   return name;
 }
 
+/// The 150-sphere packing compacted() starts from (absolute path).
+inline std::string compacted_packing() {
+  (void)compacted();
+  return (graintrace::test::process_scratch_dir() / "p150.h5").string();
+}
+
 }  // namespace stage_tests

@@ -4,6 +4,7 @@
 #include <graintrace/io/h5.hpp>
 #include <graintrace/io/schema.hpp>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "stage_runner.hpp"
 #include <signal.h>
@@ -226,6 +227,54 @@ TEST(Programs, TriaxInheritsTheContactLawAndRefusesASilentChange) {
 TEST(Programs, KilledCompactionResumesFromItsCheckpointBitForBit) {
   ASSERT_EQ(run("gt-pack --set count=150 --set solid_fraction=0.45 -o p150r.h5").exit_code, 0);
   expect_resume_bit_for_bit("gt-compact", {"-i", "p150r.h5", "--threads", "1"});
+}
+
+// Issue 8 §3: target_void_ratio. The friction search must end at the target within its
+// tolerance, under the law's friction (restored), with the friction it used recorded, and refuse
+// a target it cannot reach with exit 3 naming the key. Independent check: the void ratio is
+// recomputed here from the cell and the radii, (det H - V_s) / V_s.
+namespace {
+double void_ratio_of(const std::string& state) {
+  const io::File file = io::open_checked((work_dir() / state).string(), {"graintrace.state"});
+  const auto lattice = file.root().read<double>("particles/all/box/edges");
+  const auto radius = file.root().read<double>("particles/all/radius");
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> h(lattice.data());
+  double solid = 0;
+  for (double r : radius) solid += 4.0 / 3.0 * M_PI * r * r * r;
+  return (std::abs(h.determinant()) - solid) / solid;
+}
+double law_value(const io::Group& root, const std::string& name) {
+  const auto names = root.read_strings("contact_law/parameter");
+  const auto values = root.read<double>("contact_law/value");
+  const auto at = std::find(names.begin(), names.end(), name);
+  return at == names.end() ? std::nan("") : values[static_cast<std::size_t>(at - names.begin())];
+}
+}  // namespace
+
+TEST(Programs, CompactionReachesATargetVoidRatioByLoweringFriction) {
+  const double settled = void_ratio_of(compacted());  // the same packing at mu 0.6 throughout
+  const double target = settled - 0.012;
+  const Result r = run("gt-compact -i " + compacted_packing() + " -o c_target.h5 --threads 1 --set target_void_ratio=" +
+                       std::to_string(target));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double e = void_ratio_of("c_target.h5");
+  EXPECT_NEAR(e, target, 0.003) << "tolerance: key void_ratio_tolerance's default";
+  const io::File file = io::open_checked((work_dir() / "c_target.h5").string(), {"graintrace.state"});
+  const io::Group compaction = file.root().open_group("compaction");
+  EXPECT_LT(compaction.real_attribute("compaction_friction"), 0.6);
+  EXPECT_NEAR(compaction.real_attribute("void_ratio"), e, 1e-12);
+  EXPECT_EQ(law_value(file.root(), "friction"), 0.6) << "the law's friction is restored before the state is written";
+
+  const Result looser = run("gt-compact -i " + compacted_packing() + " -o c_loose.h5 --threads 1 --set target_void_ratio=" +
+                            std::to_string(settled + 0.05));
+  EXPECT_EQ(looser.exit_code, 3) << looser.err;
+  EXPECT_NE(looser.err.find("key 'target_void_ratio'"), std::string::npos) << looser.err;
+  EXPECT_FALSE(fs::exists(work_dir() / "c_loose.h5"));
+  const Result floor = run("gt-compact -i " + compacted_packing() + " -o c_floor.h5 --threads 1 --set target_void_ratio=" +
+                           std::to_string(settled - 0.1) + " --set min_compaction_friction=0.4");
+  EXPECT_EQ(floor.exit_code, 3) << floor.err;
+  EXPECT_NE(floor.err.find("out of reach"), std::string::npos) << floor.err;
+  EXPECT_FALSE(fs::exists(work_dir() / "c_floor.h5"));
 }
 
 // Issue 13, classes 4-6 on a real compacted state: every refusal comes before the first step,

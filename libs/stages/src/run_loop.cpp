@@ -200,13 +200,15 @@ void log_timing(const dem::Simulation& simulation, std::size_t particles, std::i
 }
 
 void write_state_file(const std::filesystem::path& path, const dem::System& system, const geom::Mat3& reference_lattice,
-                      const std::string& stage, const Provenance& provenance, double wall_seconds) {
+                      const std::string& stage, const Provenance& provenance, double wall_seconds,
+                      const std::function<void(const io::Group&)>& extra) {
   io::AtomicOutput output(path);
   {
     io::File file = io::File::create(output.temp_path());
     const io::Group root = file.root();
     io::stamp(root, io::schema("graintrace.state"), provenance.program, provenance.version);
     write_state(root, system, reference_lattice, stage);
+    if (extra) extra(root);
     io::write_provenance(root, provenance, wall_seconds);
     file.close();
   }

@@ -5,10 +5,12 @@
 #pragma once
 #include <graintrace/core/app.hpp>
 #include <graintrace/dem/simulation.hpp>
+#include <graintrace/io/h5.hpp>
 
 #include <chrono>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -87,8 +89,10 @@ void check_strain_per_step(double rate, double time_step, const std::string& rat
 /// Refuses a run estimated to need more than `max_steps` steps (key 'max_steps').
 void check_step_budget(double expected_steps, std::int64_t max_steps, const std::string& what);
 
-/// Writes `system` as a state file (schema graintrace.state) atomically, with provenance.
+/// Writes `system` as a state file (schema graintrace.state) atomically, with provenance;
+/// `extra` may add the stage's own groups to the root.
 void write_state_file(const std::filesystem::path& path, const dem::System& system, const geom::Mat3& reference_lattice,
-                      const std::string& stage, const Provenance& provenance, double wall_seconds);
+                      const std::string& stage, const Provenance& provenance, double wall_seconds,
+                      const std::function<void(const io::Group&)>& extra = {});
 
 }  // namespace graintrace::stages
