@@ -1,7 +1,7 @@
 # Output of gt-kinematics: contact motions over snapshot pairs, normalised by the mean-field
 # tangential motion (paper "Grain Motions", Table 1 and Fig. 7).
 schema: graintrace.kinematics
-version: 1
+version: 2
 description: >
   For each snapshot pair "<k>a" / "<k>b" of the triax input, every contact present in both
   is analysed with the definitions of libs/analysis/README.md (Kinematics): Eqs. 1, 2, 6-9
@@ -19,8 +19,9 @@ description: >
   fraction inside the edges). /pairs holds one row per pair (strain: eps11 of a and b);
   /scatter the normalised (xi1, xi2) of du_centers,t of the first contacts of each pair
   (Fig. 7a; at most max_scatter_points per pair), with the row of its pair. /small_strains
-  and /large_strains merge the pairs whose a has -eps11 below / at or above
-  /pairs@small_strain_limit (paper: 0.01 %).
+  and /large_strains merge the pairs whose midpoint -eps11 ((a + b) / 2) lies below / at or
+  above /pairs@small_strain_limit (paper: 0.01 %), leaving out the pairs whose midpoint lies
+  below /pairs@transient_strain (the start-up transient: /pairs/pooled 0).
   /tracks (optional, present only when the triax input has /tracks) follows each tracked
   contact of the input (same group names; paper Figs. 5 and 6). Index 0 of the [S, 2, ...]
   datasets is the first particle p, 1 the second q. direction is the unit body-frame point
@@ -47,6 +48,7 @@ groups:
     attributes:
       count: {type: int64}
       small_strain_limit: {type: float64}
+      transient_strain: {type: float64}
       latitude_min: {type: float64}
       latitude_max: {type: float64}
       temperate_filter: {type: int64}
@@ -81,6 +83,7 @@ datasets:
   /pairs/strain: {dtype: float64, shape: [K, 2], unit: "1", description: "eps11 of a and b"}
   /pairs/step: {dtype: int64, shape: [K, 2], unit: ""}
   /pairs/small_strain: {dtype: uint8, shape: [K], unit: "", description: "1: in the small-strain group"}
+  /pairs/pooled: {dtype: uint8, shape: [K], unit: "", description: "1: merged into its group; 0: inside the start-up transient"}
   /pairs/contacts: {dtype: int64, shape: [K], unit: "", description: "contacts of a present in b"}
   /pairs/unmatched: {dtype: int64, shape: [K], unit: "", description: "contacts of a absent from b"}
   /pairs/accepted: {dtype: int64, shape: [K], unit: "", description: "contacts in the statistics"}

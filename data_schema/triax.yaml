@@ -1,6 +1,6 @@
 # Output of a loading stage (gt-triax): the final state plus the records of the loading.
 schema: graintrace.triax
-version: 2
+version: 3
 extends: [graintrace.state]
 description: >
   The final state (state.yaml: it can be continued by another stage) plus what was recorded
@@ -34,6 +34,13 @@ description: >
   the strong threshold the event's crossing was judged against: strong_force_ratio x the
   mean normal force of the evaluation before (the kernel's threshold for that step), so a
   kind-2 record has normal_force above it and a kind-3 crossing at or below it.
+  /quasi_static: the paper's four quasi-static measures over the whole loading, computed from
+  /series as gt-report does (libs/report loading.hpp: max I, max kinetic/elastic energy, max
+  kinetic energy over the frictional work of a `strain_window` of axial strain, mean
+  unbalanced-force ratio), the bounds they were checked against (bound_*, the paper's by
+  default), passed = 1 when all four are below their bounds; and what the lateral servo did:
+  rms and max of the relative p error over every step and its cumulative pressure-error
+  work (/series/servo_work at the end).
 dimensions:
   T: series samples
   E: journal events
@@ -56,6 +63,21 @@ groups:
       strain: {type: float64}
       step: {type: int64}
       time: {type: float64}
+  /quasi_static:
+    attributes:
+      max_inertial_number: {type: float64}
+      max_kinetic_over_elastic: {type: float64}
+      max_kinetic_over_friction_work: {type: float64}
+      mean_unbalanced_force_ratio: {type: float64}
+      bound_inertial_number: {type: float64}
+      bound_kinetic_over_elastic: {type: float64}
+      bound_kinetic_over_friction_work: {type: float64}
+      bound_unbalanced_force_ratio: {type: float64}
+      strain_window: {type: float64}
+      passed: {type: int64}
+      pressure_error_rms: {type: float64}
+      pressure_error_max: {type: float64}
+      servo_work: {type: float64}
   /tracks:
     required: false
     attributes:
@@ -94,6 +116,7 @@ datasets:
   /series/unbalanced_force_ratio: {dtype: float64, shape: [T], unit: "1"}
   /series/inertial_number: {dtype: float64, shape: [T], unit: "1", description: "the paper's I = |L11 - L33| sqrt(m / (p d)), d = D50 by mass, m the mass of a sphere of diameter d (dem::inertial_number)"}
   /series/sliding_fraction: {dtype: float64, shape: [T], unit: "1"}
+  /series/servo_work: {dtype: float64, shape: [T], unit: J, description: "cumulative work of the lateral servo's pressure error on the volume change, -sum (p - p_target) dV (dem::TriaxialServo): energy the servo fed into the packing beyond what the target pressure does; 0 in fixed mode"}
   /journal/step: {dtype: int64, shape: [E], unit: ""}
   /journal/strain: {dtype: float64, shape: [E], unit: "1", description: "eps11 at the event"}
   /journal/kind: {dtype: uint8, shape: [E], unit: "", description: "0 created, 1 broken, 2 became strong, 3 became weak"}

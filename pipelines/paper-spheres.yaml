@@ -2,7 +2,8 @@
 # D50 0.165 mm, compacted isotropically to 100 kPa, then compressed triaxially at constant
 # p = 100 kPa to 46 % axial strain at inertial number 3e-4, Hertz-Mindlin contacts with the
 # full Cattaneo-Mindlin history (model jager, as the paper ran), mu 0.6, G 29 GPa, nu 0.15;
-# gt-triax inherits the contact law from the compacted state. Expect hours on 2 cores; resume by running the same command again.
+# compacted to the paper's void ratio 0.576 by a friction search, re-equilibrated under jager with
+# Kuhn's damping (stage settle), whose law gt-triax inherits. Expect hours on 2 cores; resume by running the same command again.
 pipeline: paper-spheres
 run_dir: runs/paper-spheres
 stages:
@@ -22,18 +23,35 @@ stages:
     outputs: [compacted.h5]
     params:
       target_pressure: 1.0e5
+      # The paper's void ratio at 100 kPa (0.576) is denser than the packing settles at with
+      # mu 0.6 throughout (0.598): gt-compact lowers the compaction friction stepwise until the
+      # packing reaches it, then restores 0.6 (YADE's protocol; the friction used is recorded in
+      # /compaction). hertz_mindlin and no damping here: the tangential history of the
+      # compaction is discarded below, and an undamped packing rearranges faster.
+      model: hertz_mindlin
+      friction: 0.6
+      target_void_ratio: 0.576
+  settle:
+    program: gt-compact
+    inputs: [compact]
+    outputs: [settled.h5]
+    params:
+      # Re-equilibrated at 100 kPa under the paper's law: jager (full Cattaneo-Mindlin history,
+      # from zero at every contact) with damping as Kuhn's DEMPLA applies it ("typically
+      # 0.02-0.10" of critical; its sand start files use 0.03 at the contacts, only while not
+      # sliding, and 0.05 on the bodies' velocity fluctuations, translation only). gt-triax
+      # inherits this law.
+      target_pressure: 1.0e5
+      contact_override: true
       model: jager
       friction: 0.6
-      # Damping as Kuhn's DEMPLA applies it ("typically 0.02-0.10" of critical; its sand start
-      # files use 0.03 at the contacts, only while not sliding, and 0.05 on the bodies'
-      # velocity fluctuations, translation only). gt-triax inherits these with the law.
       normal_damping_ratio: 0.03
       tangential_damping_ratio: 0.03
       damping_only_sticking: true
       body_damping_ratio: 0.05
   triax:
     program: gt-triax
-    inputs: [compact]
+    inputs: [settle]
     outputs: [triax.h5]
     params:
       target_pressure: 1.0e5
@@ -53,7 +71,7 @@ stages:
     outputs: [graph.h5]
   report:
     program: gt-report
-    inputs: [compact, triax, journal, kinematics, graph]
+    inputs: [settle, triax, journal, kinematics, graph]
     outputs: [index.html]
   paraview:
     program: gt-xdmf

@@ -20,8 +20,12 @@ int main(int argc, char** argv) {
   spec.params.real("latitude_min", d.latitude_min_deg, "deg", "temperate zone, lower latitude (paper: 20)", Range::closed(0, 90))
       .real("latitude_max", d.latitude_max_deg, "deg", "temperate zone, upper latitude (paper: 70)", Range::closed(0, 90))
       .boolean("temperate_filter", d.temperate_filter, "keep only contacts in the temperate zone")
-      .real("small_strain_limit", 1e-4, "1", "-eps11 of a below which a pair is a small-strain pair (paper: 0.01 %)",
-            Range::positive(1))
+      .real("small_strain_limit", 1e-4, "1",
+            "-eps11 at a pair's midpoint below which it is a small-strain pair (paper: 0.01 %)", Range::positive(1))
+      .real("transient_strain", 1e-5, "1",
+            "-eps11 at a pair's midpoint below which it lies in the start-up transient (the first increment from rest) "
+            "and is not pooled into Table 1",
+            Range::non_negative(1))
       .real("histogram_min", d.histogram_min, "1", "xi1 histogram, lower edge (normalised by |du_ideal,t|)")
       .real("histogram_max", d.histogram_max, "1", "xi1 histogram, upper edge")
       .integer("histogram_bins", static_cast<std::int64_t>(d.histogram_bins), "", "xi1 histogram bins", Range::closed(1, 1e6))
@@ -46,6 +50,7 @@ int main(int argc, char** argv) {
     s.histogram_bins = static_cast<std::size_t>(p.integer("histogram_bins"));
     s.max_scatter_points = static_cast<std::size_t>(p.integer("max_scatter_points"));
     options.small_strain_limit = p.real("small_strain_limit");
+    options.transient_strain = p.real("transient_strain");
     const std::string& rolling = p.string("rolling_convention");
     if (rolling == "geometric") options.rolling = analysis::RollingConvention::geometric;
     else if (rolling == "as_printed") options.rolling = analysis::RollingConvention::as_printed;

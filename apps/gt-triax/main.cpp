@@ -17,6 +17,7 @@
 #include <graintrace/stages/state_io.hpp>
 #include <graintrace/stages/tracks.hpp>
 #include <graintrace/stages/triax_records.hpp>
+#include <graintrace/report/loading.hpp>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -30,6 +31,74 @@ using namespace graintrace;
 namespace {
 
 constexpr double k_inf = std::numeric_limits<double>::infinity();
+
+void write_servo_state(const io::Group& records, const dem::TriaxialServo& servo) {
+  const auto& s = servo.state();
+  const io::Group g = records.create_group("servo");
+  g.set_attribute("primed", std::int64_t{s.primed ? 1 : 0});
+  g.set_attribute("filtered_stress", std::vector<double>(s.filtered_stress.data(), s.filtered_stress.data() + 9));
+  g.set_attribute("integral_rate", s.integral_rate);
+  g.set_attribute("error_work", s.error_work);
+  g.set_attribute("error_square_sum", s.error_square_sum);
+  g.set_attribute("error_max", s.error_max);
+  g.set_attribute("samples", s.samples);
+}
+
+void read_servo_state(const io::Group& records, dem::TriaxialServo& servo) {
+  const io::Group g = records.open_group("servo");
+  dem::TriaxialServo::State s;
+  s.primed = g.integer_attribute("primed") != 0;
+  const auto stress = g.real_list_attribute("filtered_stress");
+  if (stress.size() != 9) throw bad_input("checkpoint: /records/servo/filtered_stress: expected 9 values");
+  std::copy(stress.begin(), stress.end(), s.filtered_stress.data());
+  s.integral_rate = g.real_attribute("integral_rate");
+  s.error_work = g.real_attribute("error_work");
+  s.error_square_sum = g.real_attribute("error_square_sum");
+  s.error_max = g.real_attribute("error_max");
+  s.samples = g.integer_attribute("samples");
+  servo.set_state(s);
+}
+
+// The paper's four quasi-static bounds over the whole loading, from the /series just written
+// (the same function gt-report uses), and what the servo did; returns the measures.
+report::QuasiStatic write_quasi_static(const io::Group& root, const Params& params, const dem::TriaxialServo& servo) {
+  const report::QuasiStatic q = report::quasi_static(report::read_series(root), params.real("strain_window"));
+  const double bounds[] = {params.real("bound_inertial_number"), params.real("bound_kinetic_over_elastic"),
+                           params.real("bound_kinetic_over_friction_work"), params.real("bound_unbalanced_force_ratio")};
+  const double measures[] = {q.inertial_number.value, q.kinetic_over_elastic.value, q.kinetic_over_friction_window.value,
+                             q.unbalanced_mean};
+  bool passed = true;
+  for (int k = 0; k < 4; ++k) passed = passed && measures[k] < bounds[k];  // NaN fails
+  const io::Group g = root.create_group("quasi_static");
+  g.set_attribute("max_inertial_number", measures[0]);
+  g.set_attribute("max_kinetic_over_elastic", measures[1]);
+  g.set_attribute("max_kinetic_over_friction_work", measures[2]);
+  g.set_attribute("mean_unbalanced_force_ratio", measures[3]);
+  g.set_attribute("bound_inertial_number", bounds[0]);
+  g.set_attribute("bound_kinetic_over_elastic", bounds[1]);
+  g.set_attribute("bound_kinetic_over_friction_work", bounds[2]);
+  g.set_attribute("bound_unbalanced_force_ratio", bounds[3]);
+  g.set_attribute("strain_window", params.real("strain_window"));
+  g.set_attribute("passed", std::int64_t{passed ? 1 : 0});
+  g.set_attribute("pressure_error_rms", servo.error_rms());
+  g.set_attribute("pressure_error_max", servo.state().error_max);
+  g.set_attribute("servo_work", servo.state().error_work);
+  return q;
+}
+
+void log_quasi_static(const report::QuasiStatic& q, const Params& params, const dem::TriaxialServo& servo) {
+  auto line = [](const char* what, double value, double bound) {
+    spdlog::info("  {:<48} {:10.3e}  bound {:9.3e}  {}", what, value, bound, value < bound ? "pass" : "FAIL");
+  };
+  spdlog::info("quasi-static bounds over the loading:");
+  line("max inertial number", q.inertial_number.value, params.real("bound_inertial_number"));
+  line("max kinetic / elastic energy", q.kinetic_over_elastic.value, params.real("bound_kinetic_over_elastic"));
+  line("max kinetic / frictional work per strain window", q.kinetic_over_friction_window.value,
+       params.real("bound_kinetic_over_friction_work"));
+  line("mean unbalanced-force ratio", q.unbalanced_mean, params.real("bound_unbalanced_force_ratio"));
+  spdlog::info("servo: p error rms {:.3e}, max {:.3e} (relative, every step); pressure-error work {:.4g} J", servo.error_rms(),
+               servo.state().error_max, servo.state().error_work);
+}
 
 
 }  // namespace
@@ -50,11 +119,33 @@ int main(int argc, char** argv) {
       .real("final_strain", 0.46, "1", "stop at this -eps11 (paper: about 0.46)", Range::open(0, 1))
       .real("relaxation_time", 2.0e-6, "s", "servo: time over which the p error is removed", Range::positive())
       .real("max_lateral_rate", 100.0, "s-1", "servo: bound on the feedback part of L22 = L33", Range::positive())
+      .real("servo_filter_time", 1.0e-6, "s",
+            "servo: low-pass time constant of the stress it acts on (half relaxation_time: the servo cannot act on "
+            "faster flicker anyway; 0: none)",
+            Range::non_negative())
+      .real("servo_integral_time", 2.0e-5, "s",
+            "servo: integral time constant that learns the dilatancy rate (10 x relaxation_time keeps the loop's damping "
+            "ratio above 0.7, dem/servo.hpp; 0: proportional only)",
+            Range::non_negative())
+      .real("bound_inertial_number", 3.0e-4, "1", "quasi-static check: max I (paper: < 3e-4)", Range::positive())
+      .real("bound_kinetic_over_elastic", 0.03, "1", "quasi-static check: max kinetic / elastic energy (paper: < 3 %)",
+            Range::positive())
+      .real("bound_kinetic_over_friction_work", 0.003, "1",
+            "quasi-static check: max kinetic energy / frictional work per strain_window (paper: < 0.3 % per 1 %)",
+            Range::positive())
+      .real("bound_unbalanced_force_ratio", 0.02, "1",
+            "quasi-static check: mean unbalanced force / mean contact force (paper: < 2 %)", Range::positive())
+      .real("strain_window", 0.01, "1", "quasi-static check: the axial strain window of the friction-work bound",
+            Range::positive(1))
       .integer("series_interval", 1000, "", "steps between diagnostics rows", Range::closed(1, k_inf))
       .integer("strong_check_interval", 100, "", "steps between checks for strong/weak crossings (1: every step)",
                Range::closed(1, k_inf))
-      .real_list("snapshot_strains", {0.0, 0.0001, 0.001, 0.01, 0.02, 0.04, 0.06, 0.1, 0.2, 0.3, 0.4}, "1",
-                 "-eps11 at which snapshot pairs are taken", Range::non_negative(1))
+      .real_list("snapshot_strains",
+                 {0.0, 2.5e-5, 5.0e-5, 7.5e-5, 0.01, 0.02, 0.04, 0.06, 0.061, 0.07, 0.1, 0.2, 0.3, 0.4}, "1",
+                 "-eps11 at which snapshot pairs are taken (paper: small strains after the first increment and below "
+                 "0.01 %, Fig. 7 at 0.0025 %; large from 1 % to 40 %; 0 and 6 % for chi; 6 % + 0.1 % and + 1 % for "
+                 "Fig. 10)",
+                 Range::non_negative(1))
       .real("snapshot_increment", 1.0e-5, "1", "-eps11 between the two snapshots of a pair", Range::positive(1))
       .real_list("track_window", {0.01, 0.011}, "1", "-eps11 [begin, end]: contacts created in it are tracked", Range::non_negative(1))
       .integer("track_count", 20, "", "contact tracks kept: the longest-lived of those created in the window (0: off)",
@@ -102,7 +193,8 @@ int main(int argc, char** argv) {
       stages::check_strain_per_step(rate, simulation.time_step(), rate_source);
       stages::check_material_for_pressure(system, target, params.real("max_overlap_ratio"), "target_pressure");
     }
-    dem::TriaxialServo servo({-rate, target, params.real("relaxation_time"), params.real("max_lateral_rate"), true});
+    dem::TriaxialServo servo({-rate, target, params.real("relaxation_time"), params.real("max_lateral_rate"), true,
+                              params.real("servo_filter_time"), params.real("servo_integral_time")});
     if (mode == "triaxial") simulation.set_controller(&servo);
     else system.cell.set_velocity_gradient(geom::Mat3::Zero());
 
@@ -146,6 +238,7 @@ int main(int argc, char** argv) {
           journal.read(records);
           snapshots.read(records);
           tracks.read_checkpoint(records);
+          read_servo_state(records, servo);
         }))
       next_due = static_cast<std::size_t>(*next);
     auto write_checkpoint = [&] {
@@ -155,6 +248,7 @@ int main(int argc, char** argv) {
         journal.write(records);
         snapshots.write(records);
         tracks.write_checkpoint(records);
+        write_servo_state(records, servo);
       });
       output_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
@@ -168,7 +262,9 @@ int main(int argc, char** argv) {
     };
     auto record = [&](bool series_row) {
       const auto t0 = std::chrono::steady_clock::now();
-      if (series_row) series.add(dem::compute_diagnostics(system), stages::log_strain(system.cell, reference));
+      if (series_row)
+        series.add(dem::compute_diagnostics(system), stages::log_strain(system.cell, reference),
+                   servo.state().error_work);
       while (mode == "triaxial" && next_due < due.size() && axial() >= due[next_due].strain) {
         snapshots.take(due[next_due].name, system, -axial());
         ++next_due;
@@ -206,6 +302,7 @@ int main(int argc, char** argv) {
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto t0 = std::chrono::steady_clock::now();
+    report::QuasiStatic quasi_static;
     io::AtomicOutput output(context.output);
     {
       io::File file = io::File::create(output.temp_path());
@@ -216,6 +313,7 @@ int main(int argc, char** argv) {
       journal.write(root);
       snapshots.write(root);
       tracks.write(root);
+      quasi_static = write_quasi_static(root, params, servo);
       io::write_provenance(root, context.provenance, wall);
       file.close();
     }
@@ -225,6 +323,7 @@ int main(int argc, char** argv) {
     const auto d = dem::compute_diagnostics(system);
     spdlog::info("reached -eps11 {:.4f}: p {:.5g} Pa, q/p {:.4f}, void ratio {:.4f}; {} journal events, {} snapshots",
                  axial(), d.pressure, d.deviator_stress / d.pressure, d.void_ratio, journal.size(), snapshots.size());
+    log_quasi_static(quasi_static, params, servo);
     stages::log_timing(simulation, system.particles.size(), system.step - first_step, wall + output_seconds,
                        output_seconds);
   });

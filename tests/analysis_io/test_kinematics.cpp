@@ -225,3 +225,33 @@ TEST(GtKinematics, TrackOfPureRollingHasArcLengthPathAndNoSlip) {
   const io::File u = io::open_checked(scratch("untracked_kinematics.h5").string(), {"graintrace.kinematics"});
   EXPECT_FALSE(u.root().has("tracks"));
 }
+
+// Issue 8 §4: pairs are classed by their midpoint strain (a pair scheduled at 0.01 % that
+// lands 4e-9 past it is a large-strain pair, as the one scheduled just below it is small),
+// and the first increment from rest (midpoint below transient_strain) is analysed but not
+// pooled. The same crafted pair is relabelled with three strain windows (the motions, from
+// positions, are the same; only the classification reads the strains).
+TEST(GtKinematics, PairsAreClassedByMidpointAndTheStartUpTransientIsNotPooled) {
+  const fixture::TriaxFixture one = rolling_pair();
+  fixture::TriaxFixture f = one;
+  f.snapshots.clear();
+  const double windows[3][2] = {{0.0, 1e-5}, {2.5e-5, 3.5e-5}, {1e-4 + 4e-9, 1.1e-4 + 4e-9}};
+  for (int k = 0; k < 3; ++k)
+    for (int side = 0; side < 2; ++side) {
+      fixture::FixtureSnapshot s = one.snapshots[static_cast<std::size_t>(side)];
+      s.name = std::to_string(k) + (side == 0 ? "a" : "b");
+      s.strain = -windows[k][side];
+      s.step += 1000 * k;
+      f.snapshots.push_back(s);
+    }
+  fixture::write_triax(scratch("classed.h5"), f);
+  const auto r = run_program("gt-kinematics -i classed.h5 -o classed_k.h5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::File file = io::open_checked(scratch("classed_k.h5").string(), {"graintrace.kinematics"});
+  const auto root = file.root();
+  EXPECT_EQ(root.read<std::uint8_t>("pairs/small_strain"), (std::vector<std::uint8_t>{1, 1, 0}));
+  EXPECT_EQ(root.read<std::uint8_t>("pairs/pooled"), (std::vector<std::uint8_t>{0, 1, 1}));
+  EXPECT_EQ(root.open_group("small_strains").integer_attribute("pairs"), 1);
+  EXPECT_EQ(root.open_group("large_strains").integer_attribute("pairs"), 1);
+  EXPECT_EQ(root.open_group("small_strains").integer_attribute("accepted"), 2);
+}

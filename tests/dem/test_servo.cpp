@@ -74,3 +74,55 @@ TEST(Servo, TriaxialHoldsMeanStressWithin1pctWhileStraining) {
   EXPECT_GT(q_end, 0.0);
   EXPECT_DOUBLE_EQ(s.cell.velocity_gradient()(1, 1), s.cell.velocity_gradient()(2, 2));
 }
+
+// The servo's loop against a model plant with a closed form (no particles): the mean stress
+// of a packing of real stiffness K_r = g K (K the affine estimate the servo is given) under a
+// lateral rate r and a dilatancy rate d (the volume rate it would take at constant p) obeys
+// dp/dt = 2 K_r (d - (r - r_ff)) (two lateral axes; the feed-forward r_ff = -L11/2 keeps the
+// volume). Proportional control settles where the feedback
+// cancels d: its steady error is p - p_t = 2 K tau d (servo.hpp). The integral term removes it.
+// Tolerances: 1e-3 relative on the proportional offset (the run is 40 closed-loop times long),
+// 1e-6 of p_t on the PI error.
+namespace {
+struct PlantRun {
+  double final_error;  ///< p - p_t at the end, Pa
+  TriaxialServo::State state;
+};
+PlantRun run_plant(double filter_time, double integral_time) {
+  const double p_t = 1e5, k_affine = 2e8, g = 0.3, tau = 2e-6, dt = 1e-8, d = 0.5, axial = -10.0;
+  TriaxialServo servo({axial, p_t, tau, 100.0, true, filter_time, integral_time});
+  graintrace::geom::PeriodicCell cell(graintrace::geom::Mat3::Identity() * 1e-3);
+  double p = p_t;
+  for (int k = 0; k < 300000; ++k) {
+    const graintrace::geom::Mat3 stress = p * graintrace::geom::Mat3::Identity();
+    const graintrace::geom::Mat3 l = servo.velocity_gradient({cell, stress, k_affine, k * dt, k, dt});
+    cell.set_velocity_gradient(l);
+    p += 2.0 * g * k_affine * (d - (l(1, 1) + 0.5 * axial)) * dt;
+  }
+  return {p - p_t, servo.state()};
+}
+}  // namespace
+
+TEST(Servo, ProportionalOffsetMatchesTheClosedFormAndTheIntegralTermRemovesIt) {
+  const double offset = 2 * 2e8 * 2e-6 * 0.5;  // 2 K tau d = 400 Pa
+  EXPECT_NEAR(run_plant(0.0, 0.0).final_error, offset, 1e-3 * offset);
+  EXPECT_NEAR(run_plant(0.0, 2e-5).final_error, 0.0, 1e-6 * 1e5);
+  EXPECT_NEAR(run_plant(1e-6, 2e-5).final_error, 0.0, 1e-6 * 1e5) << "with the stress filter";
+}
+
+TEST(Servo, PressureErrorWorkIsMinusTheErrorTimesTheVolumeChange) {
+  // A constant stress 1 % above the target and a constant cell rate: after n steps,
+  // W = -n (p - p_t) V tr(L) dt exactly (V constant: the cell is never advanced here).
+  const double p_t = 1e5, dt = 1e-8;
+  TriaxialServo servo({-10.0, p_t, 2e-6, 100.0, true, 0.0, 0.0});
+  graintrace::geom::PeriodicCell cell(graintrace::geom::Mat3::Identity() * 1e-3);
+  graintrace::geom::Mat3 l = graintrace::geom::Mat3::Zero();
+  l(0, 0) = -10.0, l(1, 1) = 4.0, l(2, 2) = 4.0;
+  cell.set_velocity_gradient(l);
+  const graintrace::geom::Mat3 stress = 1.01 * p_t * graintrace::geom::Mat3::Identity();
+  for (int k = 0; k < 1000; ++k) (void)servo.velocity_gradient({cell, stress, 2e8, k * dt, k, dt});
+  const double expected = -1000 * 0.01 * p_t * cell.volume() * (-2.0) * dt;
+  EXPECT_NEAR(servo.state().error_work, expected, 1e-12 * std::abs(expected));
+  EXPECT_NEAR(servo.error_rms(), 0.01, 1e-12);
+  EXPECT_NEAR(servo.state().error_max, 0.01, 1e-12);
+}

@@ -153,6 +153,7 @@ void replace_series(const std::filesystem::path& path, const std::vector<Sample>
   series.write("unbalanced_force_ratio", ub, {t}, "1");
   series.write("inertial_number", in, {t}, "1");
   series.write("sliding_fraction", zero, {t}, "1");
+  series.write("servo_work", zero, {t}, "J");
 }
 
 }  // namespace graintrace::report_test

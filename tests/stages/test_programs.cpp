@@ -68,6 +68,27 @@ TEST(Programs, TriaxialRunWritesAValidBalancedJournal) {
   double sum = 0;
   for (double x : p) sum += x;
   EXPECT_NEAR(sum / static_cast<double>(p.size()) / 1e5, 1.0, 0.1);
+  // /quasi_static: recomputed here from /series for two of the four measures (max I, mean
+  // unbalanced ratio: exact), and the verdict is the conjunction of the four comparisons.
+  const io::Group qs = root.open_group("quasi_static");
+  const auto inertial = root.read<double>("series/inertial_number");
+  const auto unbalanced = root.read<double>("series/unbalanced_force_ratio");
+  EXPECT_EQ(qs.real_attribute("max_inertial_number"), *std::max_element(inertial.begin(), inertial.end()));
+  double mean_unbalanced = 0;
+  for (double u : unbalanced) mean_unbalanced += u;
+  mean_unbalanced /= static_cast<double>(unbalanced.size());
+  EXPECT_NEAR(qs.real_attribute("mean_unbalanced_force_ratio"), mean_unbalanced, 1e-12);
+  const bool all_within = qs.real_attribute("max_inertial_number") < qs.real_attribute("bound_inertial_number") &&
+                          qs.real_attribute("max_kinetic_over_elastic") < qs.real_attribute("bound_kinetic_over_elastic") &&
+                          qs.real_attribute("max_kinetic_over_friction_work") <
+                              qs.real_attribute("bound_kinetic_over_friction_work") &&
+                          qs.real_attribute("mean_unbalanced_force_ratio") <
+                              qs.real_attribute("bound_unbalanced_force_ratio");
+  EXPECT_EQ(qs.integer_attribute("passed"), all_within ? 1 : 0);
+  EXPECT_EQ(qs.real_attribute("bound_inertial_number"), 3e-4);
+  EXPECT_GT(qs.real_attribute("pressure_error_rms"), 0.0);
+  EXPECT_GE(qs.real_attribute("pressure_error_max"), qs.real_attribute("pressure_error_rms"));
+  EXPECT_EQ(qs.real_attribute("servo_work"), root.read<double>("series/servo_work").back());
 }
 
 namespace {

@@ -238,11 +238,17 @@ KinematicsResult analyse_triax_kinematics(const std::filesystem::path& triax_pat
     const Snapshot a = read_snapshot(file, pair.a.name);
     const Snapshot b = read_snapshot(file, pair.b.name);
     const PairSteps steps = pair_contact_steps(a, b, options.rolling);
+    // A pair is classed by its midpoint strain, so a snapshot that lands a few 1e-9 past its
+    // scheduled strain cannot move it across the limit; pairs inside the start-up transient
+    // (the first increment from rest) are analysed alone but not pooled.
+    const double midpoint = -0.5 * (pair.a.strain + pair.b.strain);
     PairKinematics pk{pair, MotionStatistics(options.statistics), steps.steps.size(), steps.unmatched,
-                      -pair.a.strain < options.small_strain_limit};
+                      midpoint < options.small_strain_limit, midpoint >= options.transient_strain};
     for (const auto& step : steps.steps) pk.statistics.add(analysis::contact_motion(step));
-    (pk.small_strain ? result.small : result.large).merge(pk.statistics);
-    ++(pk.small_strain ? result.small_pairs : result.large_pairs);
+    if (pk.pooled) {
+      (pk.small_strain ? result.small : result.large).merge(pk.statistics);
+      ++(pk.small_strain ? result.small_pairs : result.large_pairs);
+    }
     spdlog::info("pair {} (-eps11 = {:.4g}): {} contacts, {} in the zone", pair.key, 0.0 - pair.a.strain, pk.matched,
                  pk.statistics.accepted());
     result.pairs.push_back(std::move(pk));
@@ -267,6 +273,7 @@ void write_kinematics_file(const std::filesystem::path& path, const KinematicsRe
     const std::size_t n = result.pairs.size();
     pairs.set_attribute("count", static_cast<std::int64_t>(n));
     pairs.set_attribute("small_strain_limit", options.small_strain_limit);
+    pairs.set_attribute("transient_strain", options.transient_strain);
     pairs.set_attribute("latitude_min", o.latitude_min_deg);
     pairs.set_attribute("latitude_max", o.latitude_max_deg);
     pairs.set_attribute("temperate_filter", static_cast<std::int64_t>(o.temperate_filter));
@@ -275,7 +282,7 @@ void write_kinematics_file(const std::filesystem::path& path, const KinematicsRe
     std::vector<std::string> key, name_a, name_b;
     std::vector<double> strain;
     std::vector<std::int64_t> step, matched, unmatched, accepted, outside, degenerate, scatter_pair;
-    std::vector<std::uint8_t> small;
+    std::vector<std::uint8_t> small, pooled;
     std::vector<double> scatter;
     StatsRows rows;
     for (std::size_t k = 0; k < n; ++k) {
@@ -286,6 +293,7 @@ void write_kinematics_file(const std::filesystem::path& path, const KinematicsRe
       strain.insert(strain.end(), {p.pair.a.strain, p.pair.b.strain});
       step.insert(step.end(), {p.pair.a.step, p.pair.b.step});
       small.push_back(p.small_strain ? 1 : 0);
+      pooled.push_back(p.pooled ? 1 : 0);
       matched.push_back(static_cast<std::int64_t>(p.matched));
       unmatched.push_back(static_cast<std::int64_t>(p.unmatched));
       accepted.push_back(static_cast<std::int64_t>(p.statistics.accepted()));
@@ -303,6 +311,7 @@ void write_kinematics_file(const std::filesystem::path& path, const KinematicsRe
     pairs.write("strain", strain, {n, 2}, "1");
     pairs.write("step", step, {n, 2}, "");
     pairs.write("small_strain", small, {n}, "");
+    pairs.write("pooled", pooled, {n}, "");
     write_integers(pairs, "contacts", matched, "");
     write_integers(pairs, "unmatched", unmatched, "");
     write_integers(pairs, "accepted", accepted, "");

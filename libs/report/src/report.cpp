@@ -455,10 +455,24 @@ class Builder {
                       "< " + format_percent(pv("dem.unbalanced_force_ratio").value, 3),
                       verdict(q.unbalanced_mean, "dem.unbalanced_force_ratio")});
     t.rows.push_back({"max unbalanced-force ratio", format_percent(q.unbalanced_max.value, 3), where(q.unbalanced_max), "—", "—"});
+    // What the constant-p servo did (recorded by gt-triax over every step: /quasi_static).
+    if (triax->root().has("quasi_static")) {
+      const io::Group g = triax->root().open_group("quasi_static");
+      t.rows.push_back({"p error rms / max (every step, relative)",
+                        format_percent(g.real_attribute("pressure_error_rms"), 3) + " / " +
+                            format_percent(g.real_attribute("pressure_error_max"), 3),
+                        "(whole loading)", "—", "—"});
+      const double boundary = triax->root().read<double>("series/boundary_work").back();
+      t.rows.push_back({"servo's pressure-error work / boundary work",
+                        format_percent(boundary != 0 ? g.real_attribute("servo_work") / boundary : k_nan, 3),
+                        "(whole loading)", "—", "—"});
+    }
     t.note = "Kinetic energy is translational + rotational. The friction-work measure takes, for each window of " +
              format_percent(q.window, 2) +
              " axial strain ending at a sample, the largest kinetic energy in the window over the frictional work done "
-             "in it (libs/report/include/graintrace/report/loading.hpp).";
+             "in it (libs/report/include/graintrace/report/loading.hpp). The servo's pressure-error work is "
+             "−Σ (p − p_target) dV: energy the constant-p control fed into the packing beyond what the target "
+             "pressure does (dem/servo.hpp).";
     s.blocks.emplace_back(std::move(t));
     // The diagnostics along the loading.
     FigureSpec f{"quasi_static", "Quasi-static measures along the loading", "−ε11 (%)", "ratio (log scale)",

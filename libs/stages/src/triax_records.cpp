@@ -15,7 +15,7 @@ geom::Vec3 log_strain(const geom::PeriodicCell& cell, const geom::Mat3& referenc
 
 // ---- Series -----------------------------------------------------------------------------
 
-void Series::add(const dem::Diagnostics& d, const geom::Vec3& strain) {
+void Series::add(const dem::Diagnostics& d, const geom::Vec3& strain, double servo_work) {
   // A row never holds NaN or infinity: the run stops here, naming the quantity and the step.
   const std::pair<const char*, double> quantities[] = {
       {"axial strain", strain[0]}, {"lateral strain", strain[1]}, {"mean stress p", d.pressure},
@@ -51,6 +51,7 @@ void Series::add(const dem::Diagnostics& d, const geom::Vec3& strain) {
   unbalanced_.push_back(d.unbalanced_force_ratio);
   inertial_.push_back(d.inertial_number);
   sliding_.push_back(d.sliding_fraction);
+  servo_work_.push_back(servo_work);
 }
 
 namespace {
@@ -86,6 +87,7 @@ void Series::write(const io::Group& root) const {
       {{"unbalanced_force_ratio", 1, "1"}, &unbalanced_},
       {{"inertial_number", 1, "1"}, &inertial_},
       {{"sliding_fraction", 1, "1"}, &sliding_},
+      {{"servo_work", 1, "J"}, &servo_work_},
   };
   for (const auto& [column, data] : columns)
     g.write(column.name, *data, column.width == 1 ? io::Shape{t} : io::Shape{t, column.width}, column.unit);
@@ -102,7 +104,7 @@ void Series::read(const io::Group& root) {
       {"coordination_no_rattlers", &coordination_nr_}, {"kinetic_energy", &kinetic_}, {"elastic_energy", &elastic_},
       {"boundary_work", &boundary_work_}, {"friction_work", &friction_work_}, {"damping_work", &damping_work_},
       {"rescale_work", &rescale_work_}, {"energy_balance_error", &energy_error_}, {"unbalanced_force_ratio", &unbalanced_},
-      {"inertial_number", &inertial_}, {"sliding_fraction", &sliding_}};
+      {"inertial_number", &inertial_}, {"sliding_fraction", &sliding_}, {"servo_work", &servo_work_}};
   for (auto& [name, data] : columns) *data = g.read<double>(name);
 }
 

@@ -22,7 +22,8 @@ namespace graintrace::analysis_io {
 /// Settings of the kinematics stage.
 struct KinematicsStageOptions {
   analysis::MotionStatisticsOptions statistics;  ///< zone, ξ1 bins; max_scatter_points per pair
-  double small_strain_limit = 1e-4;              ///< s = −ε11 of a below this: "small strains"
+  double small_strain_limit = 1e-4;              ///< midpoint s = −ε11 of a pair below this: "small strains"
+  double transient_strain = 1e-5;                ///< midpoint s below this: start-up transient, not pooled
   analysis::RollingConvention rolling = analysis::RollingConvention::geometric;  ///< Eq. 6 sign
   std::vector<std::string> pairs;                ///< pair keys <k> to analyse; empty: all
 };
@@ -34,6 +35,7 @@ struct PairKinematics {
   std::size_t matched = 0;              ///< contacts of a present in b
   std::size_t unmatched = 0;            ///< contacts of a absent from b
   bool small_strain = false;            ///< belongs to the small-strain group
+  bool pooled = true;                   ///< merged into its group (false: inside the start-up transient)
 };
 
 /// One single contact's life (triax /tracks/<k>; the paper's Figs. 5 and 6), S samples.

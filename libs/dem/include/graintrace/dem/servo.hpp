@@ -57,6 +57,20 @@ class IsotropicServo final : public CellController {
 };
 
 /// Triaxial loading at constant mean stress: L11 given, L22 = L33 servo-controlled.
+///
+/// The lateral feedback acts on the mean stress low-pass filtered over `filter_time` (first
+/// order), so it does not chase the step-to-step flicker of contact forces, and has an
+/// integral term (time constant `integral_time`) that learns the lateral rate the packing's
+/// dilatancy needs, so p is held without the steady offset a proportional servo leaves
+/// (dp/dt = 2K(r + d): a steady dilatancy rate d costs a proportional servo an error 2K tau d).
+/// Closed loop with the real stiffness g K (g <= 1: the affine K is an upper bound): e'' +
+/// (g/tau) e' + g/(tau tau_i) e = 0, damping ratio 0.5 sqrt(g tau_i / tau); tau_i = 10 tau
+/// keeps it above 0.7 for g >= 0.2. The integral is clamped to max_lateral_rate (no windup).
+///
+/// What the servo does to the packing is measured as it runs (State): the rms and max of the
+/// instantaneous relative p error and the work of the pressure error on the volume change,
+/// W = -sum (p - p_target) dV: energy a servo fed into (W > 0) or drew from the packing beyond
+/// what the target pressure does; an ideal constant-p boundary has W = 0.
 class TriaxialServo final : public CellController {
  public:
   struct Options {
@@ -65,15 +79,32 @@ class TriaxialServo final : public CellController {
     double relaxation_time = 1.0e-5;   ///< time over which the controller removes the error, s
     double max_lateral_rate = 10.0;    ///< bound on the feedback part of L22, L33, 1/s
     bool equal_lateral_rates = true;   ///< L22 = L33 (paper); false: servo sigma22 and sigma33 separately
+    double filter_time = 0.0;          ///< low-pass time constant of the stress it acts on, s (0: none)
+    double integral_time = 0.0;        ///< integral time constant, s (0: proportional only)
+  };
+  /// Everything the servo carries from step to step (checkpointed with the run).
+  struct State {
+    bool primed = false;            ///< the filter holds a value
+    Mat3 filtered_stress = Mat3::Zero();  ///< Pa
+    double integral_rate = 0.0;     ///< 1/s
+    double error_work = 0.0;        ///< -sum (p - p_target) dV, J
+    double error_square_sum = 0.0;  ///< sum of ((p - p_target) / p_target)^2 over steps
+    double error_max = 0.0;         ///< max |p - p_target| / p_target
+    std::int64_t samples = 0;       ///< steps counted
   };
   explicit TriaxialServo(Options options) : options_(options) {}
   [[nodiscard]] Mat3 velocity_gradient(const ControlInput& input) override;
-  /// Relative error (p - p_target) / p_target at the last call.
+  /// Relative error (p - p_target) / p_target at the last call (instantaneous stress).
   [[nodiscard]] double relative_error() const { return relative_error_; }
   [[nodiscard]] const Options& options() const { return options_; }
+  [[nodiscard]] const State& state() const { return state_; }
+  void set_state(const State& state) { state_ = state; }
+  /// rms of the relative p error over the steps so far (0 before the first).
+  [[nodiscard]] double error_rms() const;
 
  private:
   Options options_;
+  State state_;
   double relative_error_ = 0.0;
 };
 

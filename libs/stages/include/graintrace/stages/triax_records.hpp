@@ -22,7 +22,8 @@ namespace graintrace::stages {
 class Series {
  public:
   explicit Series(std::int64_t interval = 1) : interval_(interval) {}
-  void add(const dem::Diagnostics& d, const geom::Vec3& strain);
+  /// One row; `servo_work` is the lateral servo's cumulative pressure-error work (J, 0 without one).
+  void add(const dem::Diagnostics& d, const geom::Vec3& strain, double servo_work = 0.0);
   void write(const io::Group& root) const;
   void read(const io::Group& root);
   [[nodiscard]] std::size_t size() const { return step_.size(); }
@@ -33,7 +34,7 @@ class Series {
   std::vector<std::int64_t> step_, contact_count_;
   std::vector<double> time_, strain_, stress_, pressure_, deviator_, void_ratio_, coordination_, coordination_nr_,
       kinetic_, elastic_, boundary_work_, friction_work_, damping_work_, rescale_work_, energy_error_, unbalanced_, inertial_,
-      sliding_;
+      sliding_, servo_work_;
 };
 
 /// The contact journal: every creation, extinction and strong/weak crossing with the strain,
