@@ -1,6 +1,6 @@
 # The paper's sphere assembly (Kuhn, contact transience): 6400 spheres, 0.075-0.28 mm,
 # D50 0.165 mm, compacted isotropically to 100 kPa, then compressed triaxially at constant
-# p = 100 kPa to 46 % axial strain at inertial number 3e-4, Hertz-Mindlin contacts with the
+# p = 100 kPa to 46 % axial strain at inertial number 2.7e-4 (the paper: I < 3e-4), Hertz-Mindlin contacts with the
 # full Cattaneo-Mindlin history (model jager, as the paper ran), mu 0.6, G 29 GPa, nu 0.15;
 # compacted to the paper's void ratio 0.576 by a friction search, re-equilibrated under jager with
 # Kuhn's damping (stage settle), whose law gt-triax inherits. Expect hours on 2 cores; resume by running the same command again.
@@ -55,7 +55,9 @@ stages:
     outputs: [triax.h5]
     params:
       target_pressure: 1.0e5
-      inertial_number: 3.0e-4
+      # 10 % below the paper's bound I < 3e-4: dilatancy widens |L11 - L33| beyond the 1.5 |L11|
+      # the rate is set from, and p flickers (a run aimed at 3e-4 peaked at 3.09e-4).
+      inertial_number: 2.7e-4
       final_strain: 0.46
   journal:
     program: gt-journal

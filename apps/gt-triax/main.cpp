@@ -112,8 +112,10 @@ int main(int argc, char** argv) {
   stages::declare_engine_params(spec.params);
   spec.params.string("mode", "triaxial", "triaxial: constant-p compression; fixed: hold the cell for `steps` steps")
       .real("target_pressure", 100.0e3, "Pa", "mean stress held (paper: 100 kPa)", Range::positive(1e9))
-      .real("inertial_number", 3.0e-4, "1",
-            "target I = gamma_dot sqrt(m/(p d)) with d = D50, gamma_dot taken as 1.5 |eps_dot_11| (paper: < 3e-4)",
+      .real("inertial_number", 2.7e-4, "1",
+            "target I = gamma_dot sqrt(m/(p d)) with d = D50, gamma_dot taken as 1.5 |eps_dot_11| (paper: < 3e-4; "
+            "aimed 10 % below it because dilatancy widens |L11 - L33| beyond 1.5 |L11| and p flickers: a run aimed "
+            "at 3e-4 peaked at 3.09e-4)",
             Range::positive(1))
       .real("axial_strain_rate", 0.0, "s-1", "|L11| given directly (0: from inertial_number)", Range::non_negative(1e3))
       .real("final_strain", 0.46, "1", "stop at this -eps11 (paper: about 0.46)", Range::open(0, 1))
