@@ -119,6 +119,8 @@ void write_kinematics_input(const std::string& name, bool tracks = false) {
         const io::Group pairs = ensure_group(root, "pairs");
         pairs.set_attribute("count", std::int64_t{2});
         pairs.set_attribute("small_strain_limit", 1e-4);
+        pairs.set_attribute("transient_strain", 1e-5);
+        pairs.write("pooled", std::vector<std::uint8_t>{1, 1}, {2}, "");
         pairs.set_attribute("latitude_min", 20.0);
         pairs.set_attribute("latitude_max", 70.0);
         pairs.set_attribute("temperate_filter", std::int64_t{1});

@@ -574,8 +574,8 @@ class Builder {
     for (const std::string group : {"small", "large"}) {
       const io::Group g = root.open_group(group + "_strains");
       const auto n_pairs = g.integer_attribute("pairs");
-      const std::string range = group == "small" ? "small (−ε11 < " + format_percent(limit, 3) + ")"
-                                                 : "large (−ε11 ≥ " + format_percent(limit, 3) + ")";
+      const std::string range = group == "small" ? "small (midpoint −ε11 < " + format_percent(limit, 3) + ")"
+                                                 : "large (midpoint −ε11 ≥ " + format_percent(limit, 3) + ")";
       counts += range + ": " + std::to_string(n_pairs) + " snapshot pairs, " + std::to_string(g.integer_attribute("accepted")) +
                 " contacts accepted, " + std::to_string(g.integer_attribute("outside_zone")) + " outside the zone, " +
                 std::to_string(g.integer_attribute("degenerate")) + " degenerate. ";
@@ -594,8 +594,13 @@ class Builder {
                           in_paper ? paper_text(key + ".clusters") : "—"});
       }
     }
-    t.note = counts + "The ξ1 standard deviation is the Table 1 value (libs/analysis/README.md); ξ2 and the vector std "
-                      "are given alongside. \"n/a\": no snapshot pair in that strain range.";
+    const auto pooled = pairs.read<std::uint8_t>("pooled");
+    const auto transient = std::count(pooled.begin(), pooled.end(), std::uint8_t{0});
+    t.note = counts + "A pair is classed by the midpoint of its two strains; " + std::to_string(transient) +
+             " pair(s) with the midpoint below " + format_percent(pairs.real_attribute("transient_strain"), 3) +
+             " (the start-up transient from rest) are left out. The ξ1 standard deviation is the Table 1 value "
+             "(libs/analysis/README.md); ξ2 and the vector std are given alongside. \"n/a\": no snapshot pair in that "
+             "strain range.";
     s.blocks.emplace_back(std::move(t));
   }
 
