@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Optional extras for the tests that need outside programs: headless Chromium (the report is
-# checked in a real browser). Tests skip with a message where it is absent; CI installs it
-# (.ci/run). Safe to run again: installs only what is missing. ParaView (`paraview`,
-# `python3-paraview`) drives GtXdmf.PvpythonOpensTheNamedBlocksAndRunsTheShippedScript, which
-# still fails against ParaView 5.11 (block names read back as None; the offscreen screenshot
-# crashes), so it is not installed here until that test passes (issue 14).
+# Optional extras for the tests that need outside programs; they skip with a message where
+# these are absent, and CI installs them (.ci/run). Safe to run again: installs only what is
+# missing.
+# - chromium: the report checked in a real browser (GtReport.HeadlessChromium...).
+# - paraview, python3-paraview (pvpython), xvfb, xauth: the XDMF opened in ParaView 5.11 and
+#   the shipped script's screenshot (GtXdmfParaView.*). Debian's ParaView renders through X
+#   only (no EGL or OSMesa build), so without a display the tests run pvpython under xvfb-run.
+#   On top of the rest, about 260 packages and 250 MB to download (1.4 GB installed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/install-packages.sh setup-extras chromium
+scripts/install-packages.sh setup-extras chromium paraview python3-paraview xvfb xauth

@@ -188,39 +188,219 @@ TEST(GtXdmf, FileWithoutSnapshotsIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(scratch("nosnap_paraview.py")));
 }
 
-// Issue 14 §2 (skipped without pvpython): ParaView reads the three named blocks, the
-// particles have one vertex cell each at the last time step, and the shipped script runs
-// and saves a screenshot.
-TEST(GtXdmf, PvpythonOpensTheNamedBlocksAndRunsTheShippedScript) {
+// Issue 14 §2, in ParaView itself (skipped without pvpython): the XDMF opened as the shipped
+// script opens it, every time step checked against what gt-xdmf was given, and the shipped
+// script's screenshot checked for a drawing.
+
+namespace {
+
+// pvpython: $GT_PVPYTHON, else pvpython on PATH ("" none).
+std::string find_pvpython() {
   const char* given = std::getenv("GT_PVPYTHON");
   const std::string pvpython = given != nullptr && *given != '\0' ? given : "pvpython";
-  if (std::system(("command -v " + pvpython + " > /dev/null 2>&1").c_str()) != 0)
+  return std::system(("command -v " + pvpython + " > /dev/null 2>&1").c_str()) == 0 ? pvpython : "";
+}
+
+// What runs pvpython with an X display: nothing with $DISPLAY set, else xvfb-run ("none":
+// neither). Debian's ParaView 5.11 renders through GLX only (no EGL, no OSMesa), and
+// --force-offscreen-rendering without a display crashes in XSync.
+std::string display_prefix() {
+  if (const char* display = std::getenv("DISPLAY"); display != nullptr && *display != '\0') return "";
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") == 0) return "xvfb-run -a -s '-screen 0 1280x1024x24' ";
+  return "none";
+}
+
+// Opens the XDMF with ParaView's Xdmf Reader (as the shipped script does) and compares every
+// time step with expected.json. Prints GT-PV-OK, or a GT-PV-FAIL line per mismatch.
+constexpr const char* k_check_py = R"PY(# Opens an XDMF written by gt-xdmf as the shipped script does (ParaView's Xdmf Reader) and
+# compares every time step with expected.json: block names, point and cell counts, cell
+# types, arrays, field data. Prints GT-PV-OK on success; one line per failure otherwise.
+import json
+import sys
+
+from paraview import servermanager
+from paraview.simple import XDMFReader
+
+xdmf, expected_path = sys.argv[1], sys.argv[2]
+expected = json.load(open(expected_path))
+failures = []
+
+
+def check(condition, what):
+    if not condition:
+        failures.append(what)
+
+
+reader = XDMFReader(FileNames=[xdmf])
+reader.UpdatePipelineInformation()
+times = list(reader.TimestepValues)
+check(len(times) == len(expected), 'time steps %r, expected %d' % (times, len(expected)))
+POINT = {'particles': ['radius', 'velocity', 'angular_velocity', 'id']}
+CELL = {'contacts': ['normal_force', 'tangential_force', 'sliding', 'normal_force_ratio']}
+VTK_POLY_VERTEX, VTK_POLY_LINE = 2, 4
+for t, want in zip(times, expected):
+    where = 't=%g' % t
+    check(abs(t - want['time_value']) <= 1e-9 * max(1.0, abs(t)), '%s: expected time %r' % (where, want['time_value']))
+    reader.UpdatePipeline(t)
+    hierarchy = reader.GetDataInformation().DataInformation.GetHierarchy()
+    labels = [hierarchy.GetAttributeOrDefault(hierarchy.GetChild(0, i), 'label', '')
+              for i in range(hierarchy.GetNumberOfChildren(0))]
+    check(labels == ['particles', 'contacts', 'cell'], '%s: block labels %r' % (where, labels))
+    data = servermanager.Fetch(reader)
+    names = [data.GetMetaData(i).Get(data.NAME()) if data.HasMetaData(i) else None
+             for i in range(data.GetNumberOfBlocks())]
+    check(names == ['particles', 'contacts', 'cell'], '%s: block names %r' % (where, names))
+    for index, name in enumerate(['particles', 'contacts', 'cell']):
+        grid = data.GetBlock(index) if index < data.GetNumberOfBlocks() else None
+        points, cells, kind = want[name]
+        if points == 0:
+            check(grid is None or grid.GetNumberOfCells() == 0, '%s %s: expected no grid' % (where, name))
+            continue
+        if grid is None:
+            failures.append('%s %s: no grid' % (where, name))
+            continue
+        check(grid.GetNumberOfPoints() == points, '%s %s: %d points, expected %d' % (where, name, grid.GetNumberOfPoints(), points))
+        check(grid.GetNumberOfCells() == cells, '%s %s: %d cells, expected %d' % (where, name, grid.GetNumberOfCells(), cells))
+        types = set(grid.GetCellType(c) for c in range(grid.GetNumberOfCells()))
+        check(types == {VTK_POLY_VERTEX if kind == 'vertex' else VTK_POLY_LINE}, '%s %s: cell types %r' % (where, name, types))
+        for array in POINT.get(name, []):
+            a = grid.GetPointData().GetArray(array)
+            check(a is not None and a.GetNumberOfTuples() == points, '%s %s: point array %s' % (where, name, array))
+        for array in CELL.get(name, []):
+            a = grid.GetCellData().GetArray(array)
+            check(a is not None and a.GetNumberOfTuples() == cells, '%s %s: cell array %s' % (where, name, array))
+        if name == 'contacts':
+            ratio = grid.GetCellData().GetArray('normal_force_ratio')
+            if ratio is not None and cells:
+                mean = sum(ratio.GetValue(c) for c in range(cells)) / cells
+                check(abs(mean - 1.0) < 1e-9, '%s contacts: mean normal_force_ratio %r, expected 1' % (where, mean))
+            force = grid.GetCellData().GetArray('normal_force')
+            if force is not None and 'max_normal_force' in want:
+                check(abs(force.GetRange()[1] - want['max_normal_force']) <= 1e-9 * want['max_normal_force'],
+                      '%s contacts: max normal force %r, expected %r' % (where, force.GetRange()[1], want['max_normal_force']))
+        if name == 'particles' and 'max_radius' in want:
+            r = grid.GetPointData().GetArray('radius')
+            check(r is not None and abs(r.GetRange()[1] - want['max_radius']) <= 1e-12,
+                  '%s particles: max radius %r, expected %r' % (where, r and r.GetRange()[1], want['max_radius']))
+        fields = grid.GetFieldData()
+        for field in ('axial_strain', 'step', 'time'):
+            a = fields.GetArray(field)
+            if a is None:
+                failures.append('%s %s: no field data %s' % (where, name, field))
+                continue
+            check(abs(a.GetValue(0) - want[field]) <= 1e-9 * max(1.0, abs(want[field])),
+                  '%s %s: %s %r, expected %r' % (where, name, field, a.GetValue(0), want[field]))
+for line in failures:
+    print('GT-PV-FAIL ' + line)
+print('GT-PV-OK' if not failures else 'GT-PV-FAILED %d' % len(failures))
+sys.exit(1 if failures else 0)
+)PY";
+
+// Reads a PNG: the share of pixels unlike the corner's (the background) and the colour count.
+constexpr const char* k_png_py = R"PY(import sys
+
+import numpy
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+reader = vtkPNGReader()
+reader.SetFileName(sys.argv[1])
+reader.Update()
+width, height, _ = reader.GetOutput().GetDimensions()
+pixels = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
+background = pixels[0]
+drawn = float(numpy.mean(numpy.abs(pixels - background).max(axis=1) > 8))
+colours = len(numpy.unique(pixels, axis=0))
+print('GT-PNG %dx%d drawn=%.4f colours=%d' % (width, height, drawn, colours))
+)PY";
+
+// One time step as ParaView should show it.
+struct Step {
+  double time_value = 0, axial_strain = 0, time = 0;
+  std::int64_t step = 0;
+  std::size_t particles = 0, contacts = 0, nodes = 0;  // contacts 0: no contacts grid
+  double max_radius = 0, max_normal_force = 0;         // 0: not checked
+};
+
+std::string json_number(double v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+
+std::string expected_json(const std::vector<Step>& steps) {
+  std::string out = "[\n";
+  for (const auto& s : steps) {
+    out += std::string(out.size() > 2 ? ",\n" : "") + "{\"time_value\": " + json_number(s.time_value) +
+           ", \"axial_strain\": " + json_number(s.axial_strain) + ", \"time\": " + json_number(s.time) +
+           ", \"step\": " + std::to_string(s.step) + ", \"particles\": [" + std::to_string(s.particles) + ", " +
+           std::to_string(s.particles) + ", \"vertex\"], \"contacts\": [" +
+           std::to_string(s.contacts == 0 ? 0 : s.nodes) + ", " + std::to_string(s.contacts) +
+           ", \"line\"], \"cell\": [8, 12, \"line\"]";
+    if (s.max_radius > 0) out += ", \"max_radius\": " + json_number(s.max_radius);
+    if (s.max_normal_force > 0) out += ", \"max_normal_force\": " + json_number(s.max_normal_force);
+    out += "}";
+  }
+  return out + "\n]\n";
+}
+
+// Runs the checks on `folder`/`xdmf` (with its <stem>_paraview.py beside it): every time step
+// as `steps` says, then the shipped script's screenshot (1280x960) with at least `min_drawn`
+// of its pixels unlike the background.
+void check_in_paraview(const std::string& pvpython, const std::filesystem::path& folder, const std::string& xdmf,
+                       const std::vector<Step>& steps, double min_drawn) {
+  std::ofstream(folder / "check.py") << k_check_py;
+  std::ofstream(folder / "png_check.py") << k_png_py;
+  std::ofstream(folder / "expected.json") << expected_json(steps);
+  const std::string dir = folder.string();
+  // From another folder, with an absolute path: the script and the reader find the rest.
+  const std::string check = "cd / && timeout 120 " + pvpython + " " + dir + "/check.py " + dir + "/" + xdmf + " " + dir +
+                            "/expected.json > " + dir + "/check.out 2>&1";
+  EXPECT_EQ(std::system(check.c_str()), 0) << read_text(folder / "check.out");
+  EXPECT_NE(read_text(folder / "check.out").find("GT-PV-OK"), std::string::npos) << read_text(folder / "check.out");
+
+  const std::string prefix = display_prefix();
+  if (prefix == "none") {
+    GTEST_SKIP() << "the data checks ran, but no screenshot was taken: no X display ($DISPLAY) and no xvfb-run "
+                    "(Debian's ParaView renders through X only; apt-get install xvfb)";
+  }
+  const std::string stem = xdmf.substr(0, xdmf.rfind('.'));
+  const std::string shot = "cd / && timeout 120 " + prefix + pvpython + " " + dir + "/" + stem +
+                           "_paraview.py --screenshot " + dir + "/shot.png > " + dir + "/shot.out 2>&1";
+  ASSERT_EQ(std::system(shot.c_str()), 0) << shot << "\n" << read_text(folder / "shot.out");
+  ASSERT_TRUE(std::filesystem::is_regular_file(folder / "shot.png")) << read_text(folder / "shot.out");
+  const std::string png = "cd / && timeout 60 " + pvpython + " " + dir + "/png_check.py " + dir + "/shot.png > " + dir +
+                          "/png.out 2>&1";
+  ASSERT_EQ(std::system(png.c_str()), 0) << read_text(folder / "png.out");
+  const std::string out = read_text(folder / "png.out");
+  const auto at = out.find("GT-PNG ");
+  ASSERT_NE(at, std::string::npos) << out;
+  std::istringstream line(out.substr(at + 7));
+  std::string size, drawn, colours;
+  line >> size >> drawn >> colours;
+  SCOPED_TRACE(out.substr(at));
+  EXPECT_EQ(size, "1280x960");
+  EXPECT_GE(std::stod(drawn.substr(drawn.find('=') + 1)), min_drawn) << "the screenshot is (nearly) blank";
+  EXPECT_GE(std::stoi(colours.substr(colours.find('=') + 1)), 50) << "too few colours: no shading or colour map";
+}
+
+}  // namespace
+
+TEST(GtXdmfParaView, CraftedRunReadsBackAtEveryTimeStepAndTheScriptDraws) {
+  const std::string pvpython = find_pvpython();
+  if (pvpython.empty())
     GTEST_SKIP() << "pvpython (ParaView's Python) not found on PATH (or set GT_PVPYTHON): the XDMF was not opened in "
-                    "ParaView";
+                    "ParaView (scripts/setup-extras.sh installs it)";
   fixture::TriaxFixture f;
   f.snapshots = {snapshot("0a", -0.001, 100, 0.0), snapshot("0b", -0.0011, 110, 0.01)};
   fixture::write_triax(scratch("pv.h5"), f);
   ASSERT_EQ(run_program("gt-xdmf -i pv.h5 -o pvview/pv.xdmf").exit_code, 0);
-  std::ofstream(scratch("pvview/check.py")) << R"(import sys
-from paraview.simple import *
-from paraview import servermanager
-reader = Xdmf3ReaderT(FileName=[sys.argv[1]])
-reader.UpdatePipelineInformation()
-reader.UpdatePipeline(max(reader.TimestepValues))
-data = servermanager.Fetch(reader)
-names = [data.GetMetaData(i).Get(data.NAME()) for i in range(data.GetNumberOfBlocks())]
-assert names == ['particles', 'contacts', 'cell'], names
-particles = data.GetBlock(0)
-assert particles.GetNumberOfPoints() == 8 and particles.GetNumberOfCells() == 8, particles
-assert particles.GetFieldData().GetArray('step') is not None
-print('GT-PV-OK')
-)";
-  const std::string folder = scratch("pvview").string();
-  const std::string check = "cd " + folder + " && timeout 120 " + pvpython + " check.py " + folder + "/pv.xdmf > check.out 2>&1";  // absolute: Xdmf3Reader* mis-joins a bare relative name
-  EXPECT_EQ(std::system(check.c_str()), 0) << read_text(scratch("pvview/check.out"));
-  EXPECT_NE(read_text(scratch("pvview/check.out")).find("GT-PV-OK"), std::string::npos);
-  const std::string shot = "cd / && timeout 120 " + pvpython + " --force-offscreen-rendering " + folder + "/pv_paraview.py --screenshot " + folder +
-                           "/shot.png > " + folder + "/shot.out 2>&1";
-  EXPECT_EQ(std::system(shot.c_str()), 0) << read_text(scratch("pvview/shot.out"));
-  EXPECT_TRUE(std::filesystem::is_regular_file(scratch("pvview/shot.png")));
+  // 0a and 0b: 4 particles, 3 contacts (2 through a periodic image: 6 nodes), largest force 4;
+  // then the final state: 8 particles and no contacts (no contacts grid), at 1 s.
+  std::vector<Step> steps(3);
+  steps[0] = {0.1, 0.001, 0.1, 100, 4, 3, 6, 0.8, 4.0};
+  steps[1] = {0.11, 0.0011, 0.11, 110, 4, 3, 6, 0.8, 4.0};
+  steps[2] = {1.0, 0.01, 1.0, 1000, 8, 0, 0, 0, 0};
+  check_in_paraview(pvpython, scratch("pvview"), "pv.xdmf", steps, 0.01);
 }

@@ -69,38 +69,63 @@ std::string python_string(const std::string& text) {
   return out + "'";
 }
 
-// The pvpython script written beside the sidecar (see xdmf.hpp).
-std::string pvpython_script(const std::string& xdmf_name) {
-  return R"(# Written by gt-xdmf: opens )" + xdmf_name + R"( in ParaView with the particles drawn as
-# spheres of their radius, the contacts as lines coloured by normal force and the periodic
-# cell as an outline, at the last time step (the end of the run).
-#   pvpython )" + xdmf_name.substr(0, xdmf_name.rfind('.')) + R"(_paraview.py [--screenshot out.png]
-#   or in the ParaView GUI: View > Python Shell > Run Script.
-# The XDMF is found beside this script; it references its sidecar by file name and the
-# triax file by a relative path, so keep the run folder together when moving it.
+void replace_all(std::string& text, const std::string& what, const std::string& with) {
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + with.size()))
+    text.replace(at, what.size(), with);
+}
+
+// The pvpython script written beside the sidecar (see xdmf.hpp); `folder` is where it is
+// written (the GUI's fallback: ParaView runs a --script without __file__).
+std::string pvpython_script(const std::string& xdmf_name, const std::string& script_name, const std::string& folder) {
+  std::string script = R"PY(# Written by gt-xdmf: opens @XDMF@ in ParaView with the particles drawn as spheres of their
+# radius, every contact as a thin line and the strong contacts (normal force above the mean of
+# its time step) as thick lines, both coloured by normal force, and the periodic cell as an
+# outline, at the last time step (the end of the run). Nothing to click:
+#   paraview @SCRIPT@                            the ParaView GUI
+#   pvpython @SCRIPT@ --screenshot out.png       a picture (1280x960 PNG)
+# ParaView 5.11 as Debian builds it renders through X: without a display, run the pvpython
+# line under `xvfb-run -a`. The XDMF is read with ParaView's Xdmf Reader, whose blocks are
+# named particles, contacts and cell (the Xdmf3 readers drop the names). It references its
+# sidecar by file name and the triax file by a relative path: keep the run folder together.
 import os
 import sys
 
 from paraview.simple import *  # noqa: F401,F403
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-XDMF = os.path.join(HERE, )" + python_string(xdmf_name) + R"()
+XDMF_NAME = @XDMF_NAME@
+WRITTEN_IN = @WRITTEN_IN@  # the ParaView GUI runs scripts without __file__: then look here
 
 
-def block(source, name):
-    """The temporal grid `name` (particles, contacts or cell) of the XDMF."""
-    extract = ExtractBlock(registrationName=name, Input=source)
-    try:
-        extract.Selectors = ['/Root/' + name]  # ParaView >= 5.10
-    except AttributeError:
-        extract.BlockIndices = [{'particles': 1, 'contacts': 2, 'cell': 3}[name]]
-    return MergeBlocks(registrationName=name + ' (merged)', Input=extract)
+def find_xdmf():
+    """The XDMF beside this script (pvpython), else in the folder gt-xdmf wrote it to, else here."""
+    script = globals().get('__file__')
+    folders = [os.path.dirname(os.path.abspath(script))] if script else []
+    for folder in folders + [WRITTEN_IN, os.getcwd()]:
+        if os.path.isfile(os.path.join(folder, XDMF_NAME)):
+            return os.path.join(folder, XDMF_NAME)
+    sys.stderr.write('%s: not found beside this script, in %s or in %s (run it with pvpython, or from its '
+                     'folder)\n' % (XDMF_NAME, WRITTEN_IN, os.getcwd()))
+    sys.exit(2)
+
+
+def block(reader, name):
+    """The temporal grid `name` (particles, contacts or cell) as one unstructured grid."""
+    extract = ExtractBlock(registrationName=name + ' block', Input=reader, Selectors=['/Root/' + name])
+    return MergeBlocks(registrationName=name, Input=extract)
 
 
 def main(argv):
-    reader = Xdmf3ReaderT(registrationName=os.path.basename(XDMF), FileName=[XDMF])
+    xdmf = find_xdmf()
+    reader = XDMFReader(registrationName=os.path.basename(xdmf), FileNames=[xdmf])
     reader.UpdatePipelineInformation()
     view = GetActiveViewOrCreate('RenderView')
+    view.Background = [1.0, 1.0, 1.0]
+    try:
+        view.UseColorPaletteForBackground = 0  # ParaView >= 5.10
+    except AttributeError:
+        pass
+    view.OrientationAxesVisibility = 1
+
     particles = block(reader, 'particles')
     spheres = Glyph(registrationName='spheres (radius)', Input=particles, GlyphType='Sphere')
     spheres.ScaleArray = ['POINTS', 'radius']
@@ -108,28 +133,68 @@ def main(argv):
     spheres.GlyphMode = 'All Points'
     spheres.GlyphType.ThetaResolution = 16
     spheres.GlyphType.PhiResolution = 12
-    Show(spheres, view).Opacity = 0.35
+    shown = Show(spheres, view)
+    ColorBy(shown, None)
+    shown.AmbientColor = shown.DiffuseColor = [0.75, 0.75, 0.78]
+    shown.Opacity = 0.3
+
     contacts = block(reader, 'contacts')
     lines = Show(contacts, view)
     ColorBy(lines, ('CELLS', 'normal_force'))
-    lines.LineWidth = 2.0
-    lines.RescaleTransferFunctionToDataRange(True, False)
+    lines.LineWidth = 1.0
+    lines.Opacity = 0.6
+    strong = Threshold(registrationName='strong contacts (normal force > mean)', Input=contacts)
+    strong.Scalars = ['CELLS', 'normal_force_ratio']
+    strong.LowerThreshold = 1.0
+    strong.UpperThreshold = 1.0e300
+    strong_lines = Show(strong, view)
+    ColorBy(strong_lines, ('CELLS', 'normal_force'))
+    strong_lines.LineWidth = 4.0
+    strong_lines.RenderLinesAsTubes = 1
+    force = GetColorTransferFunction('normal_force')
+    force.ApplyPreset('Inferno (matplotlib)', True)
     lines.SetScalarBarVisibility(view, True)
+    bar = GetScalarBar(force, view)
+    bar.Title = 'normal force'
+    bar.ComponentTitle = '(N)'
+    bar.TitleColor = bar.LabelColor = [0.0, 0.0, 0.0]
+
     cell = Show(block(reader, 'cell'), view)
+    ColorBy(cell, None)
     cell.AmbientColor = cell.DiffuseColor = [0.0, 0.0, 0.0]
+    cell.LineWidth = 2.0
+
+    label = PythonAnnotation(registrationName='strain', Input=particles)
+    label.ArrayAssociation = 'Field Data'
+    label.Expression = "'-eps11 = %.3f %%   step %d   t = %.4g s' % (100 * axial_strain[0], step[0], time[0])"
+    text = Show(label, view)
+    text.Color = [0.0, 0.0, 0.0]
+    text.WindowLocation = 'Upper Left Corner'
+
     scene = GetAnimationScene()
     scene.UpdateAnimationUsingDataTimeSteps()
     times = reader.TimestepValues
     if times:
         scene.AnimationTime = times[-1] if isinstance(times, (list, tuple)) else times
+        force.RescaleTransferFunction(0.0, max(1e-300, contacts.CellData['normal_force'].GetRange()[1]) if
+                                      contacts.CellData.GetArray('normal_force') else 1.0)
+    view.CameraFocalPoint = [0.0, 0.0, 0.0]
+    view.CameraPosition = [1.0, -1.6, 0.9]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
     view.ResetCamera()
+    SetActiveSource(contacts)
     Render(view)
     if '--screenshot' in argv:
         SaveScreenshot(argv[argv.index('--screenshot') + 1], view, ImageResolution=[1280, 960])
 
 
 main(getattr(sys, 'argv', []))
-)";
+)PY";
+  replace_all(script, "@XDMF_NAME@", python_string(xdmf_name));
+  replace_all(script, "@WRITTEN_IN@", python_string(folder));
+  replace_all(script, "@XDMF@", xdmf_name);
+  replace_all(script, "@SCRIPT@", script_name);
+  return script;
 }
 
 }  // namespace
@@ -189,7 +254,8 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
                                 ": per time step (snapshots/<name>, then final = the end of the run), nodes = particle "
                                 "positions then image-shifted copies of the second particle of contacts crossing the "
                                 "periodic boundary; connectivity = contact rows into nodes; point_connectivity = "
-                                "0..P-1 (one vertex per particle); cell_nodes = cell corners");
+                                "0..P-1 (one vertex per particle); cell_nodes = cell corners; normal_force_ratio = contact normal "
+                                "force / its mean at the time step");
     side_root.set_attribute("source", triax_ref);
     const io::Group side_snapshots = side_root.create_group("snapshots");
     for (const auto& frame : frames) {
@@ -226,6 +292,12 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
         }
         ++summary.image_nodes;
       }
+      // f_n / <f_n> of this time step: the strong contacts (ratio > 1) the script thresholds.
+      const auto normal_force = root.read<double>(frame.normal_force);
+      double mean = 0;
+      for (double f : normal_force) mean += f / static_cast<double>(q);
+      std::vector<double> ratio(q, 0.0);
+      for (std::size_t c = 0; c < q && mean > 0; ++c) ratio[c] = normal_force[c] / mean;
       std::vector<double> box;
       for (const auto& f : std::array<std::array<int, 3>, 8>{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
                                                               {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}})
@@ -242,6 +314,7 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
       s.write("connectivity", connectivity, {q, 2}, "");
       s.write("point_connectivity", points, {points.size()}, "");
       s.write("cell_nodes", box, {8, 3}, "m");
+      s.write("normal_force_ratio", ratio, {q}, "");
       counts.push_back({ids.size(), q, nodes.size() / 3});
       summary.contacts += q;
     }
@@ -257,13 +330,16 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
                   " (read in place) and " + html_escape(sidecar_ref) +
                   " (contact and vertex connectivity, image nodes, cell corners).\n"
                   "     Three temporal grids with fixed names: particles (one vertex per particle: radius, velocity, "
-                  "angular_velocity, id), contacts (2-node lines: normal_force, tangential_force, sliding) and cell "
+                  "angular_velocity, id), contacts (2-node lines: normal_force, tangential_force, sliding, "
+                  "normal_force_ratio = normal_force / its mean at the time step) and cell "
                   "(the periodic cell's 12 edges as lines). Each time step carries axial_strain (-eps11), step and "
                   "time as field data; the last time step is the end of the run (the final state).\n"
                   "     Paths: the sidecar by file name (keep it beside this file), the triax file relative to this "
                   "folder (" + html_escape(triax_ref) + "): move the run folder as a whole, not this folder alone.\n"
-                  "     Open with any of ParaView's XDMF readers, or run " + html_escape(summary.script.filename().string()) +
-                  " (spheres sized by radius, contacts coloured by normal force). -->\n"
+                  "     Open with ParaView's Xdmf Reader (XDMFReader: blocks named particles, contacts, cell; the "
+                  "Xdmf3 Reader T calls them Block0..2 in that order, the Xdmf3 Reader S merges them into one), or "
+                  "run paraview " + html_escape(summary.script.filename().string()) +
+                  " (spheres sized by radius, contacts coloured by normal force, strong contacts thick). -->\n"
                   "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n  <Domain>\n";
   const std::string in = "            ";
   auto open_step = [&](std::size_t k, const std::string& name) {
@@ -320,6 +396,8 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
     x += attribute("tangential_force", "Vector", "Cell", {q + " 3", "Float", 8, triax_ref + ":" + frame.tangential_force},
                    "          ");
     x += attribute("sliding", "Scalar", "Cell", {q, "UChar", 1, triax_ref + ":" + frame.sliding}, "          ");
+    x += attribute("normal_force_ratio", "Scalar", "Cell", {q, "Float", 8, side_path(k, "normal_force_ratio")},
+                   "          ");
     x += step_fields(k) + "      </Grid>\n";
   }
   x += "    </Grid>\n";
@@ -337,7 +415,7 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
   }
   x += "    </Grid>\n  </Domain>\n</Xdmf>\n";
   io::write_text_atomically(xdmf, x);
-  io::write_text_atomically(summary.script, pvpython_script(xdmf_name));
+  io::write_text_atomically(summary.script, pvpython_script(xdmf_name, summary.script.filename().string(), folder.string()));
   summary.snapshots = frames.size();
   return summary;
 }

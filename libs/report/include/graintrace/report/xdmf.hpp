@@ -1,18 +1,25 @@
 // gt-xdmf's library side: an XDMF 3 description of a triax file's snapshots so ParaView opens
 // each snapshot as a time step, and the final state (the end of the run) as the last one.
-// The Domain holds three temporal collections whose grids keep one name at every time step
-// (ParaView's block names stay put): "particles" (a Polyvertex with explicit connectivity,
-// one vertex per particle: radius, velocity, angular velocity, id; the Point Gaussian or
-// Glyph filter draws spheres scaled by radius), "contacts" (2-node polylines carrying the
-// normal and tangential forces and the sliding flag; absent at a time step without contacts)
-// and "cell" (the periodic cell's 12 edges as lines, an outline that hides nothing). Every
-// grid carries axial_strain (-eps11), step and time as field data (Center="Grid").
+// The Domain holds three temporal collections whose grids keep one name at every time step:
+// "particles" (a Polyvertex with explicit connectivity, one vertex per particle: radius,
+// velocity, angular velocity, id; the Point Gaussian or Glyph filter draws spheres scaled by
+// radius), "contacts" (2-node polylines carrying the normal and tangential forces, the
+// sliding flag and normal_force_ratio = f_n / <f_n> of the time step, > 1 for the strong
+// network; absent at a time step without contacts) and "cell" (the periodic cell's 12 edges
+// as lines, an outline that hides nothing). Every grid carries axial_strain (-eps11), step
+// and time as field data (Center="Grid"). In ParaView 5.11 only the Xdmf Reader (XDMFReader,
+// the XDMF 2 reader, which reads this file) names the blocks particles, contacts and cell;
+// Xdmf3ReaderT labels them Block0..2 (same order) and Xdmf3ReaderS merges them into one.
 //
 // Paths: the sidecar is referenced by file name (it must stay beside the XDMF) and the triax
 // file by a path relative to the XDMF's folder, so the run folder can move as a whole but the
-// XDMF's folder cannot move alone. Beside them, <stem>_paraview.py is a pvpython script that
-// opens the XDMF (found next to the script) with spheres sized by radius, contacts coloured
-// by normal force and the cell outline, at the last time step (--screenshot PATH saves a PNG).
+// XDMF's folder cannot move alone. Beside them, <stem>_paraview.py opens the XDMF with the
+// Xdmf Reader: spheres sized by radius, every contact a thin line and the strong ones
+// (normal_force_ratio > 1) thick, coloured by normal force, the cell outline, a strain label,
+// at the last time step; `paraview <stem>_paraview.py` in the GUI, `pvpython ... --screenshot
+// PATH` for a PNG (headless: under xvfb-run, Debian's ParaView renders through X only). The
+// GUI runs a script without __file__, so the script also looks in the folder it was written
+// to (an absolute path in it) and the current folder.
 //
 // The triax file is read-only and referenced in place (relative path) for every per-particle
 // and per-contact array. What it does not hold goes into a small sidecar HDF5 file
