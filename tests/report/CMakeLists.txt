@@ -14,4 +14,10 @@ if(TARGET gt-journal)  # the end-to-end case with a real gt-journal output
   add_dependencies(graintrace_report_tests gt-journal)
   target_compile_definitions(graintrace_report_tests PRIVATE GT_HAVE_GT_JOURNAL=1)
 endif()
-gtest_discover_tests(graintrace_report_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+if(TARGET gt-pack AND TARGET gt-compact AND TARGET gt-triax)  # the tiny quickstart chain opened in ParaView
+  add_dependencies(graintrace_report_tests gt-pack gt-compact gt-triax)
+  target_compile_definitions(graintrace_report_tests PRIVATE GT_HAVE_SIMULATION_STAGES=1)
+endif()
+# The ParaView cases (pvpython, xvfb-run, and for one a small simulation) get more time.
+gtest_discover_tests(graintrace_report_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-GtXdmfParaView.*" PROPERTIES TIMEOUT 60)
+gtest_discover_tests(graintrace_report_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "GtXdmfParaView.*" PROPERTIES TIMEOUT 600)

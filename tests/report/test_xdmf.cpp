@@ -6,12 +6,15 @@
 // pvpython script is written, and the triax file is left untouched.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 
+#include "graintrace/analysis_io/triax_reader.hpp"
 #include "graintrace/core/sha256.hpp"
 #include "report_fixture.hpp"
 #include "triax_fixture.hpp"
@@ -151,8 +154,8 @@ TEST(GtXdmf, ReferencesExistWithDeclaredDimensions) {
     if (dtype == io::Dtype::int64) { EXPECT_TRUE(number == "Int" && precision == 8); }
     if (dtype == io::Dtype::uint8) { EXPECT_TRUE(number == "UChar" && precision == 1); }
   }
-  // particles: connectivity + geometry + 4; contacts: connectivity + nodes + 3; cell: corners
-  EXPECT_EQ(hdf_items, 3u * 6 + 2u * 5 + 3u * 1);
+  // particles: connectivity + geometry + 4; contacts: connectivity + nodes + 4; cell: corners
+  EXPECT_EQ(hdf_items, 3u * 6 + 2u * 6 + 3u * 1);
   EXPECT_TRUE(std::filesystem::exists(scratch("view/tx.xdmf.h5")));
 
   // Connectivity of 0a: rows by id (5 -> 0, 3 -> 1, 9 -> 2, 1 -> 3); crossing contacts end
@@ -169,13 +172,24 @@ TEST(GtXdmf, ReferencesExistWithDeclaredDimensions) {
   EXPECT_EQ(side.root().read<std::int64_t>("snapshots/0a/point_connectivity"), (std::vector<std::int64_t>{0, 1, 2, 3}));
   EXPECT_EQ(std::vector<double>(box.begin() + 18, box.begin() + 21), (std::vector<double>{10, 10, 10}));
   for (const auto& name : side.root().children()) EXPECT_NE(name.front(), '.');
+  // normal_force_ratio = f_n / <f_n>: forces 2, 3, 4 (mean 3) in row order.
+  const auto ratio = side.root().read<double>("snapshots/0a/normal_force_ratio");
+  ASSERT_EQ(ratio.size(), 3u);
+  EXPECT_NEAR(ratio[0], 2.0 / 3.0, 1e-15);
+  EXPECT_NEAR(ratio[1], 1.0, 1e-15);
+  EXPECT_NEAR(ratio[2], 4.0 / 3.0, 1e-15);
 
-  // The pvpython script beside it opens the XDMF found next to itself, spheres sized by
-  // radius, contacts coloured by normal force.
+  // The pvpython script beside it opens the XDMF (found next to itself, else where it was
+  // written) with the Xdmf Reader, spheres sized by radius, contacts coloured by normal
+  // force, strong ones thresholded (run in ParaView by GtXdmfParaView.*).
   const std::string script = read_text(scratch("view/tx_paraview.py"));
-  for (const char* what : {"XDMF = os.path.join(HERE, 'tx.xdmf')", "Xdmf3ReaderT", "GlyphType='Sphere'",
-                           "ScaleArray = ['POINTS', 'radius']", "('CELLS', 'normal_force')", "'/Root/' + name"})
+  for (const std::string& what :
+       {std::string("XDMF_NAME = 'tx.xdmf'"), "WRITTEN_IN = '" + std::filesystem::absolute(scratch("view")).string() + "'",
+        std::string("XDMFReader("), std::string("GlyphType='Sphere'"), std::string("ScaleArray = ['POINTS', 'radius']"),
+        std::string("('CELLS', 'normal_force')"), std::string("['CELLS', 'normal_force_ratio']"),
+        std::string("'/Root/' + name"), std::string("paraview tx_paraview.py")})
     EXPECT_NE(script.find(what), std::string::npos) << what;
+  EXPECT_EQ(script.find("@"), std::string::npos) << "a placeholder left in the script";
 }
 
 TEST(GtXdmf, FileWithoutSnapshotsIsRefused) {
@@ -355,7 +369,7 @@ void check_in_paraview(const std::string& pvpython, const std::filesystem::path&
   std::ofstream(folder / "expected.json") << expected_json(steps);
   const std::string dir = folder.string();
   // From another folder, with an absolute path: the script and the reader find the rest.
-  const std::string check = "cd / && timeout 120 " + pvpython + " " + dir + "/check.py " + dir + "/" + xdmf + " " + dir +
+  const std::string check = "cd / && timeout 300 " + pvpython + " " + dir + "/check.py " + dir + "/" + xdmf + " " + dir +
                             "/expected.json > " + dir + "/check.out 2>&1";
   EXPECT_EQ(std::system(check.c_str()), 0) << read_text(folder / "check.out");
   EXPECT_NE(read_text(folder / "check.out").find("GT-PV-OK"), std::string::npos) << read_text(folder / "check.out");
@@ -366,9 +380,14 @@ void check_in_paraview(const std::string& pvpython, const std::filesystem::path&
                     "(Debian's ParaView renders through X only; apt-get install xvfb)";
   }
   const std::string stem = xdmf.substr(0, xdmf.rfind('.'));
-  const std::string shot = "cd / && timeout 120 " + prefix + pvpython + " " + dir + "/" + stem +
+  const std::string shot = "cd / && timeout 300 " + prefix + pvpython + " " + dir + "/" + stem +
                            "_paraview.py --screenshot " + dir + "/shot.png > " + dir + "/shot.out 2>&1";
-  ASSERT_EQ(std::system(shot.c_str()), 0) << shot << "\n" << read_text(folder / "shot.out");
+  int status = std::system(shot.c_str());
+  if (status != 0) {  // once more: Xvfb's start under xvfb-run -a now and then races (SIGABRT in CreateAWindow)
+    std::cerr << "first screenshot attempt failed (" << status << "), trying again:\n" << read_text(folder / "shot.out");
+    status = std::system(shot.c_str());
+  }
+  ASSERT_EQ(status, 0) << shot << "\n" << read_text(folder / "shot.out");
   ASSERT_TRUE(std::filesystem::is_regular_file(folder / "shot.png")) << read_text(folder / "shot.out");
   const std::string png = "cd / && timeout 60 " + pvpython + " " + dir + "/png_check.py " + dir + "/shot.png > " + dir +
                           "/png.out 2>&1";
@@ -404,3 +423,67 @@ TEST(GtXdmfParaView, CraftedRunReadsBackAtEveryTimeStepAndTheScriptDraws) {
   steps[2] = {1.0, 0.01, 1.0, 1000, 8, 0, 0, 0, 0};
   check_in_paraview(pvpython, scratch("pvview"), "pv.xdmf", steps, 0.01);
 }
+
+#ifdef GT_HAVE_SIMULATION_STAGES
+// The quickstart's chain on a tiny scene (150 spheres, 0.2 % axial strain), in the quickstart's
+// folder layout (pack/, compact/, triax/, paraview/): what ParaView reads at every time step
+// matches the triax file, and the shipped script draws the packing and its contacts.
+TEST(GtXdmfParaView, TinyQuickstartRunReadsBackAtEveryTimeStepAndTheScriptDraws) {
+  const std::string pvpython = find_pvpython();
+  if (pvpython.empty())
+    GTEST_SKIP() << "pvpython (ParaView's Python) not found on PATH (or set GT_PVPYTHON): the XDMF was not opened in "
+                    "ParaView (scripts/setup-extras.sh installs it)";
+  for (const char* folder : {"qs/pack", "qs/compact", "qs/triax", "qs/paraview"})
+    std::filesystem::create_directories(scratch(folder));
+  auto run = [](const std::string& args) {
+    const auto r = run_program(args);
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+    return r.exit_code == 0;
+  };
+  ASSERT_TRUE(run("gt-pack --set count=150 --set solid_fraction=0.45 --set seed=1 -o qs/pack/packing.h5"));
+  ASSERT_TRUE(run("gt-compact -i qs/pack/packing.h5 -o qs/compact/compacted.h5 --threads 1 --set target_pressure=1.0e5 "
+                  "--set friction=0.6"));
+  ASSERT_TRUE(run("gt-triax -i qs/compact/compacted.h5 -o qs/triax/triax.h5 --threads 1 --set final_strain=0.002 "
+                  "--set 'snapshot_strains=[0.0, 0.001]'"));
+  ASSERT_TRUE(run("gt-xdmf -i qs/triax/triax.h5 -o qs/paraview/triax.xdmf"));
+
+  // What each time step holds, read from the triax file: the snapshots, then the final state.
+  const io::File triax = io::File::open_read(scratch("qs/triax/triax.h5"));
+  const io::Group root = triax.root();
+  auto step_of = [&](const std::string& g, const std::string& id, const std::string& pairs, const std::string& image,
+                     const std::string& radius, const std::string& force) {
+    Step s;
+    s.particles = root.dataset_shape(g + id)[0];
+    s.contacts = root.dataset_shape(g + pairs)[0];
+    const auto n = root.read<std::int32_t>(g + image);
+    s.nodes = s.particles;
+    for (std::size_t c = 0; c < s.contacts; ++c) s.nodes += (n[3 * c] != 0 || n[3 * c + 1] != 0 || n[3 * c + 2] != 0);
+    for (double r : root.read<double>(g + radius)) s.max_radius = std::max(s.max_radius, r);
+    for (double f : root.read<double>(g + force)) s.max_normal_force = std::max(s.max_normal_force, f);
+    return s;
+  };
+  std::vector<Step> steps;
+  for (const auto& info : analysis_io::list_snapshots(triax)) {
+    Step s = step_of("snapshots/" + info.name + "/", "id", "contact_particle_id", "contact_image", "radius",
+                     "contact_normal_force");
+    s.time_value = s.time = info.time;
+    s.axial_strain = -info.strain;
+    s.step = info.step;
+    steps.push_back(s);
+  }
+  ASSERT_EQ(steps.size(), 2u);
+  const io::Group sim = root.open_group("simulation");
+  Step last = step_of("", "particles/all/id", "contacts/particle_id", "contacts/image", "particles/all/radius",
+                      "contacts/normal_force");
+  last.time_value = last.time = sim.real_attribute("time");
+  last.axial_strain = -analysis_io::final_strain(triax);
+  last.step = sim.integer_attribute("step");
+  ASSERT_GT(last.step, steps.back().step) << "the final state is later than the last snapshot";
+  steps.push_back(last);
+  for (const auto& s : steps) {
+    EXPECT_EQ(s.particles, 150u);
+    EXPECT_GT(s.contacts, 100u) << "a compacted packing has its contact network";
+  }
+  check_in_paraview(pvpython, scratch("qs/paraview"), "triax.xdmf", steps, 0.05);
+}
+#endif

@@ -134,7 +134,7 @@ def main(argv):
     spheres.GlyphType.ThetaResolution = 16
     spheres.GlyphType.PhiResolution = 12
     shown = Show(spheres, view)
-    ColorBy(shown, None)
+    shown.ColorArrayName = ['POINTS', '']
     shown.AmbientColor = shown.DiffuseColor = [0.75, 0.75, 0.78]
     shown.Opacity = 0.3
 
@@ -152,15 +152,16 @@ def main(argv):
     strong_lines.LineWidth = 4.0
     strong_lines.RenderLinesAsTubes = 1
     force = GetColorTransferFunction('normal_force')
-    force.ApplyPreset('Inferno (matplotlib)', True)
+    force.ApplyPreset('Viridis (matplotlib)', True)
     lines.SetScalarBarVisibility(view, True)
     bar = GetScalarBar(force, view)
     bar.Title = 'normal force'
     bar.ComponentTitle = '(N)'
     bar.TitleColor = bar.LabelColor = [0.0, 0.0, 0.0]
+    bar.TitleFontSize = bar.LabelFontSize = 14
 
     cell = Show(block(reader, 'cell'), view)
-    ColorBy(cell, None)
+    cell.ColorArrayName = ['POINTS', '']
     cell.AmbientColor = cell.DiffuseColor = [0.0, 0.0, 0.0]
     cell.LineWidth = 2.0
 
@@ -170,19 +171,31 @@ def main(argv):
     text = Show(label, view)
     text.Color = [0.0, 0.0, 0.0]
     text.WindowLocation = 'Upper Left Corner'
+    text.FontSize = 14
 
     scene = GetAnimationScene()
     scene.UpdateAnimationUsingDataTimeSteps()
     times = reader.TimestepValues
+    times = [float(t) for t in times] if hasattr(times, '__len__') else [float(times)]
     if times:
-        scene.AnimationTime = times[-1] if isinstance(times, (list, tuple)) else times
-        force.RescaleTransferFunction(0.0, max(1e-300, contacts.CellData['normal_force'].GetRange()[1]) if
-                                      contacts.CellData.GetArray('normal_force') else 1.0)
-    view.CameraFocalPoint = [0.0, 0.0, 0.0]
-    view.CameraPosition = [1.0, -1.6, 0.9]
-    view.CameraViewUp = [0.0, 0.0, 1.0]
+        scene.AnimationTime = times[-1]
+    # One colour scale for the whole run: up to the largest normal force at any time step.
+    largest = 0.0
+    for t in times:
+        contacts.UpdatePipeline(t)
+        array = contacts.CellData.GetArray('normal_force')
+        if array is not None:
+            largest = max(largest, array.GetRange()[1])
+    force.RescaleTransferFunction(0.0, largest if largest > 0 else 1.0)
+    force.AutomaticRescaleRangeMode = 'Never'
+    view.ViewSize = [1280, 960]
+    Render(view)
+    camera = GetActiveCamera()  # obliquely, z up
+    camera.SetFocalPoint(0.0, 0.0, 0.0)
+    camera.SetPosition(1.0, -1.6, 0.9)
+    camera.SetViewUp(0.0, 0.0, 1.0)
     view.ResetCamera()
-    SetActiveSource(contacts)
+    SetActiveSource(strong)
     Render(view)
     if '--screenshot' in argv:
         SaveScreenshot(argv[argv.index('--screenshot') + 1], view, ImageResolution=[1280, 960])
