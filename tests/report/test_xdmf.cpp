@@ -215,13 +215,32 @@ std::string find_pvpython() {
   return std::system(("command -v " + pvpython + " > /dev/null 2>&1").c_str()) == 0 ? pvpython : "";
 }
 
-// What runs pvpython with an X display: nothing with $DISPLAY set, else xvfb-run ("none":
+// What runs pvpython with an X display: nothing with $DISPLAY set, else a fresh Xvfb ("none":
 // neither). Debian's ParaView 5.11 renders through GLX only (no EGL, no OSMesa), and
-// --force-offscreen-rendering without a display crashes in XSync.
-std::string display_prefix() {
+// --force-offscreen-rendering without a display crashes in XSync. Not xvfb-run -a: it picks
+// a display by lock file, and where another container shares the network namespace its Xvfb
+// holds the same abstract socket, so ParaView meets a foreign server ("bad X server
+// connection"); Xvfb -displayfd picks a display it could really bind.
+std::string display_prefix(const std::filesystem::path& folder) {
   if (const char* display = std::getenv("DISPLAY"); display != nullptr && *display != '\0') return "";
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") == 0) return "xvfb-run -a -s '-screen 0 1280x1024x24' ";
-  return "none";
+  if (std::system("command -v Xvfb > /dev/null 2>&1") != 0) return "none";
+  std::ofstream(folder / "with_xvfb.sh") << R"SH(#!/bin/sh
+# Runs "$@" with DISPLAY on a fresh Xvfb that chose a free display itself (-displayfd).
+f=$(mktemp)
+Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$f" 2>/dev/null &
+x=$!
+i=0
+while [ ! -s "$f" ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i + 1)); done
+if [ ! -s "$f" ]; then echo "with_xvfb.sh: Xvfb did not start" >&2; kill $x; rm -f "$f"; exit 3; fi
+DISPLAY=:$(cat "$f")
+export DISPLAY
+"$@"
+rc=$?
+kill $x
+rm -f "$f"
+exit $rc
+)SH";
+  return "sh " + (folder / "with_xvfb.sh").string() + " ";
 }
 
 // Opens the XDMF with ParaView's Xdmf Reader (as the shipped script does) and compares every
@@ -374,17 +393,21 @@ void check_in_paraview(const std::string& pvpython, const std::filesystem::path&
   EXPECT_EQ(std::system(check.c_str()), 0) << read_text(folder / "check.out");
   EXPECT_NE(read_text(folder / "check.out").find("GT-PV-OK"), std::string::npos) << read_text(folder / "check.out");
 
-  const std::string prefix = display_prefix();
+  const std::string prefix = display_prefix(folder);
   if (prefix == "none") {
-    GTEST_SKIP() << "the data checks ran, but no screenshot was taken: no X display ($DISPLAY) and no xvfb-run "
+    GTEST_SKIP() << "the data checks ran, but no screenshot was taken: no X display ($DISPLAY) and no Xvfb "
                     "(Debian's ParaView renders through X only; apt-get install xvfb)";
   }
   const std::string stem = xdmf.substr(0, xdmf.rfind('.'));
   const std::string shot = "cd / && timeout 300 " + prefix + pvpython + " " + dir + "/" + stem +
                            "_paraview.py --screenshot " + dir + "/shot.png > " + dir + "/shot.out 2>&1";
+  // Should ParaView still meet a display it cannot use ("bad X server connection", then
+  // SIGABRT), up to 3 tries, each on a fresh Xvfb.
   int status = std::system(shot.c_str());
-  if (status != 0) {  // once more: Xvfb's start under xvfb-run -a now and then races (SIGABRT in CreateAWindow)
-    std::cerr << "first screenshot attempt failed (" << status << "), trying again:\n" << read_text(folder / "shot.out");
+  for (int attempt = 2; status != 0 && attempt <= 3 &&
+                        read_text(folder / "shot.out").find("bad X server connection") != std::string::npos;
+       ++attempt) {
+    std::cerr << "screenshot: ParaView could not open the X display, try " << attempt << " of 3\n";
     status = std::system(shot.c_str());
   }
   ASSERT_EQ(status, 0) << shot << "\n" << read_text(folder / "shot.out");
@@ -471,7 +494,7 @@ TEST(GtXdmfParaView, TinyQuickstartRunReadsBackAtEveryTimeStepAndTheScriptDraws)
     s.step = info.step;
     steps.push_back(s);
   }
-  ASSERT_EQ(steps.size(), 2u);
+  ASSERT_EQ(steps.size(), 4u);  // each snapshot strain gives a pair, <k>a and <k>b
   const io::Group sim = root.open_group("simulation");
   Step last = step_of("", "particles/all/id", "contacts/particle_id", "contacts/image", "particles/all/radius",
                       "contacts/normal_force");
