@@ -1,7 +1,8 @@
 // gt-run: the Make-style pipeline driver. Reads a manifest (docs/manifest.md), validates it
 // and every stage's params against its program before anything runs, then runs the stale
 // stages, printing each command line. With --emit-makefile it writes the same plan as a GNU
-// Makefile instead (docs/make.md). Exit codes: 0 success, 2 bad manifest or options (or
+// Makefile instead (docs/make.md); with --executor slurm each stale stage is a SLURM batch
+// job (docs/cluster.md), and --status shows the stages and their jobs. Exit codes: 0 success, 2 bad manifest or options (or
 // a stage's 2), 3/4 a stage's numerical or I/O failure, 1 another stage failure, 130/143
 // interrupted by SIGINT/SIGTERM.
 #include <CLI/CLI.hpp>
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
   std::string manifest_path, run_dir, log_level = "info";
   pipeline::RunOptions options;
   cli.set_version_flag("--version", std::string("gt-run ") + version());
-  cli.add_option("manifest", manifest_path, "pipeline manifest (YAML)")->required();
+  auto* manifest_option = cli.add_option("manifest", manifest_path, "pipeline manifest (YAML)");
   cli.add_option("--run-dir", run_dir, "run folder (default: the manifest's run_dir)");
   cli.add_flag("--dry-run", options.dry_run, "list the stages that would run, with command lines; run nothing");
   cli.add_flag("--explain", options.explain, "say for every stage why it would run or that it is up to date; run nothing");
@@ -31,20 +32,51 @@ int main(int argc, char** argv) {
   cli.add_flag("--force", options.force, "rerun the selected stages even when up to date");
   cli.add_option("-j,--jobs", options.jobs, "run up to N independent stages at once")->check(CLI::PositiveNumber);
   cli.add_option("--log-level", log_level, "trace, debug, info, warn, error or off");
+  cli.add_option("--executor", options.executor, "where stages run: local (child processes) or slurm (batch jobs, docs/cluster.md)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  cli.add_option("--sbatch-arg", options.sbatch_args,
+                 "with --executor slurm: an extra sbatch argument for every job, e.g. --sbatch-arg=--partition=short (repeatable)")
+      ->allow_extra_args(false);
+  double poll_seconds = 5.0;
+  cli.add_option("--poll-interval", poll_seconds, "with --executor slurm: seconds between squeue polls (default 5)")
+      ->check(CLI::Range(0.1, 3600.0));
+  bool status = false;
+  cli.add_flag("--status", status,
+               "for every stage: up to date or why it would run, and its SLURM job and state; run nothing");
+  std::string exec_job;
+  cli.add_option("--exec-job", exec_job, "internal: the job side of --executor slurm (a job spec file)")->group("");
   bool emit_makefile = false;
   std::string makefile_path;
   auto* emit = cli.add_flag("--emit-makefile", emit_makefile,
                             "write a GNU Makefile for the plan (docs/make.md) and the stages' parameter files; run nothing");
   cli.add_option("-o,--output", makefile_path, "with --emit-makefile: the Makefile to write (default: stdout)")
       ->needs(emit);
-  for (const char* name : {"--dry-run", "--explain", "--only", "--until", "--force", "--jobs"})
+  for (const char* name : {"--dry-run", "--explain", "--only", "--until", "--force", "--jobs", "--status", "--executor"})
     emit->excludes(cli.get_option(name));
+  for (const char* name : {"--dry-run", "--explain", "--only", "--until", "--force", "--jobs", "--executor"})
+    cli.get_option("--status")->excludes(cli.get_option(name));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = cli.exit(e);
     return rc == 0 ? 0 : static_cast<int>(ExitCode::bad_input);
   }
+  if (!exec_job.empty()) return pipeline::slurm::exec_job(exec_job);
+  if (manifest_option->count() == 0) {
+    std::cerr << "manifest is required\nRun with --help for more information.\n";
+    return static_cast<int>(ExitCode::bad_input);
+  }
+  if (options.executor == "slurm" && cli.get_option("--jobs")->count() > 0) {
+    std::cerr << "gt-run: -j has no effect with --executor slurm (SLURM decides how many jobs run at once)\n";
+    return static_cast<int>(ExitCode::bad_input);
+  }
+  if (options.executor != "slurm")
+    for (const char* name : {"--sbatch-arg", "--poll-interval"})
+      if (cli.get_option(name)->count() > 0) {
+        std::cerr << "gt-run: " << name << " needs --executor slurm\n";
+        return static_cast<int>(ExitCode::bad_input);
+      }
+  options.poll_ms = static_cast<int>(poll_seconds * 1000.0);
   try {
     setup_logging("gt-run", log_level, "");
     const auto manifest = pipeline::load_manifest(manifest_path);
@@ -67,6 +99,7 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    if (status) return pipeline::show_status(plan, std::cout);
     return pipeline::run_plan(plan, options, std::cout, std::cerr);
   } catch (const Error& e) {
     std::cout.flush();

@@ -48,8 +48,9 @@ LockFile LockFile::load(const std::filesystem::path& path) {
       const YAML::Node& body = item.second;
       StageRecord record{body["fingerprint"].as<std::string>(), body["program"].as<std::string>(),
                          body["program_sha256"].as<std::string>(), body["params_sha256"].as<std::string>(),
-                         read_files(body["inputs"]), read_files(body["outputs"]), {}};
+                         read_files(body["inputs"]), read_files(body["outputs"]), {}, ""};
       if (body["side_outputs"]) record.side_outputs = read_files(body["side_outputs"]);
+      if (body["job"]) record.job = body["job"].as<std::string>();
       lock.records_[item.first.as<std::string>()] = std::move(record);
     }
   } catch (const YAML::Exception& e) {
@@ -80,6 +81,7 @@ void LockFile::save() const {
     write_files(out, "inputs", record.inputs);
     write_files(out, "outputs", record.outputs);
     if (!record.side_outputs.empty()) write_files(out, "side_outputs", record.side_outputs);
+    if (!record.job.empty()) out << YAML::Key << "job" << YAML::Value << YAML::DoubleQuoted << record.job;
     out << YAML::EndMap;
   }
   out << YAML::EndMap << YAML::EndMap;

@@ -28,7 +28,10 @@ std::optional<std::size_t> Manifest::index_of(const std::string& name) const {
 namespace {
 
 const std::vector<std::string> k_top_keys = {"pipeline", "run_dir", "stages"};
-const std::vector<std::string> k_stage_keys = {"program", "inputs", "outputs", "params", "sweep"};
+const std::vector<std::string> k_stage_keys = {"program", "inputs", "outputs", "params", "sweep", "slurm"};
+/// sbatch options the slurm executor sets itself, which a stage's `slurm:` may not give.
+const std::vector<std::string> k_driver_sbatch_options = {"array", "chdir", "dependency", "error", "job-name",
+                                                          "kill-on-invalid-dep", "output", "parsable", "wrap"};
 /// Files the driver writes into every stage folder; outputs may not take these names.
 const std::vector<std::string> k_reserved_names = {"params.yaml", "stage.log"};
 
@@ -190,6 +193,35 @@ StageDef read_stage(Checker& check, const YAML::Node& key, const YAML::Node& bod
           check.error(item.second, key_path, "expected a non-empty list of values, found " + kind_of(item.second));
         if (params && params.IsMap() && item.first.IsScalar() && params[item.first.Scalar()])
           check.error(item.first, key_path, "is also given under params; give it in one place");
+      }
+    }
+  }
+  if (const auto slurm = body["slurm"]) {
+    // sbatch long options for this stage's jobs: `cpus-per-task: 4` -> --cpus-per-task=4,
+    // `exclusive: true` -> --exclusive. sbatch itself judges the values when it submits.
+    if (!slurm.IsMap()) {
+      check.error(slurm, path + ".slurm", "expected a mapping of sbatch option: value, found " + kind_of(slurm));
+    } else {
+      check.check_keys(slurm, path + ".slurm", {});
+      for (const auto& item : slurm) {
+        if (!item.first.IsScalar()) continue;
+        const std::string option = item.first.Scalar();
+        const std::string key_path = path + ".slurm." + option;
+        const bool name_ok = !option.empty() && std::islower(static_cast<unsigned char>(option.front())) &&
+                             option.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-") == std::string::npos;
+        if (!name_ok) {
+          check.error(item.first, key_path, "expected an sbatch long option name (e.g. cpus-per-task, time, partition)");
+        } else if (std::find(k_driver_sbatch_options.begin(), k_driver_sbatch_options.end(), option) !=
+                   k_driver_sbatch_options.end()) {
+          check.error(item.first, key_path, "is set by gt-run itself (" + join(k_driver_sbatch_options) + ")");
+        } else if (!item.second.IsScalar() || item.second.Scalar().empty() ||
+                   item.second.Scalar().find('\n') != std::string::npos) {
+          check.error(item.second, key_path, "expected a single value (or true for a flag), found " + kind_of(item.second));
+        } else if (item.second.Tag() != "!" && item.second.Scalar() == "true") {
+          stage.sbatch_options.push_back("--" + option);
+        } else {
+          stage.sbatch_options.push_back("--" + option + "=" + item.second.Scalar());
+        }
       }
     }
   }

@@ -222,6 +222,8 @@ Plan make_plan(const Manifest& manifest, const std::filesystem::path& run_dir, c
             planned.upstream.push_back(producer);
         }
         for (const auto& output : stage.outputs) planned.outputs.push_back(planned.folder / output);
+        planned.sbatch_options = stage.sbatch_options;
+        planned.branch = branches[d].size();
         if (!names.insert(planned.name).second)
           diag.add(manifest.source, stage.sweep, "stages." + stage.name + ".sweep",
                    "branch " + planned.name + " appears twice (a value is listed twice?)");

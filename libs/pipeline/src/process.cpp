@@ -18,7 +18,7 @@ namespace graintrace::pipeline {
 namespace {
 
 /// The child side of a fork: only async-signal-safe calls until exec.
-[[noreturn]] void exec_child(const std::vector<char*>& args, pid_t parent, int stdout_fd) {
+[[noreturn]] void exec_child(const std::vector<char*>& args, pid_t parent, int stdout_fd, bool with_stderr) {
   sigset_t none;
   sigemptyset(&none);
   sigprocmask(SIG_SETMASK, &none, nullptr);
@@ -29,6 +29,7 @@ namespace {
   const int null_fd = open("/dev/null", O_RDONLY);
   if (null_fd >= 0) dup2(null_fd, STDIN_FILENO);
   if (stdout_fd >= 0) dup2(stdout_fd, STDOUT_FILENO);
+  if (stdout_fd >= 0 && with_stderr) dup2(stdout_fd, STDERR_FILENO);
   execv(args[0], args.data());
   const char* reason = strerror(errno);
   const char prefix[] = "gt-run: cannot execute ";
@@ -40,7 +41,7 @@ namespace {
   _exit(127);
 }
 
-pid_t fork_exec(const std::vector<std::string>& argv, int stdout_fd, int close_fd) {
+pid_t fork_exec(const std::vector<std::string>& argv, int stdout_fd, int close_fd, bool with_stderr = false) {
   std::vector<char*> args;
   for (const auto& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
   args.push_back(nullptr);
@@ -49,7 +50,7 @@ pid_t fork_exec(const std::vector<std::string>& argv, int stdout_fd, int close_f
   if (pid < 0) throw io_failure("cannot start " + argv.front() + ": fork failed: " + std::strerror(errno));
   if (pid == 0) {
     if (close_fd >= 0) close(close_fd);
-    exec_child(args, parent, stdout_fd);
+    exec_child(args, parent, stdout_fd, with_stderr);
   }
   return pid;
 }
@@ -63,10 +64,10 @@ bool is_executable(const std::filesystem::path& path) {
 
 pid_t spawn_process(const std::vector<std::string>& argv) { return fork_exec(argv, -1, -1); }
 
-Captured run_capture(const std::vector<std::string>& argv) {
+Captured run_capture(const std::vector<std::string>& argv, bool with_stderr) {
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw io_failure(std::string("cannot create a pipe: ") + std::strerror(errno));
-  const pid_t pid = fork_exec(argv, fds[1], fds[0]);
+  const pid_t pid = fork_exec(argv, fds[1], fds[0], with_stderr);
   close(fds[1]);
   Captured result;
   char buffer[4096];

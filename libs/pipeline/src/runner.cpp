@@ -6,7 +6,12 @@
 #include <spdlog/spdlog.h>
 #include <sys/wait.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <set>
 #include <map>
 #include <optional>
 
@@ -15,6 +20,8 @@
 #include "graintrace/pipeline/files.hpp"
 #include "graintrace/pipeline/lock_file.hpp"
 #include "graintrace/pipeline/process.hpp"
+#include "graintrace/pipeline/slurm.hpp"
+#include "graintrace/pipeline/stage_state.hpp"
 
 namespace graintrace::pipeline {
 
@@ -25,14 +32,6 @@ std::string join(const std::vector<std::string>& items, const std::string& separ
   for (const auto& item : items) out += (out.empty() ? "" : separator) + item;
   return out;
 }
-
-/// What a stage would be made from if it ran now.
-struct Sources {
-  std::string program_sha256;                       ///< "" when the program is gone
-  std::string params_sha256;                        ///< hash of the canonical params text
-  std::vector<std::optional<std::string>> inputs;   ///< content hashes; nullopt for a missing file
-  std::string fingerprint;                          ///< "" while an input is missing
-};
 
 /// Blocks SIGINT, SIGTERM and SIGCHLD while alive, so the scheduler takes them with
 /// sigtimedwait at one place instead of in handlers.
@@ -71,6 +70,8 @@ class Runner {
 
   int describe();
   int run();
+  int run_slurm();
+  int status();
 
  private:
   enum class State { not_selected, waiting, ready, running, ran, up_to_date, failed };
@@ -79,8 +80,21 @@ class Runner {
   std::vector<std::string> reasons(std::size_t k, const Sources& now, const std::vector<bool>& will_run);
   void start(std::size_t k);
   void finish(std::size_t k, int exit_code);
-  void fail(std::size_t k, int exit_code, const std::string& why);
+  void fail(std::size_t k, int exit_code, const std::string& why, const std::string& where = "");
   void summary();
+  /// The slurm executor's stages grouped into submissions: the stale branches of one
+  /// manifest stage go in one job array.
+  struct Group {
+    std::vector<std::size_t> members;  ///< planned stages, in plan order
+    bool array = false;                ///< more than one member: a job array indexed by branch
+    std::string id;                    ///< SLURM job id once submitted
+  };
+  [[nodiscard]] std::filesystem::path job_dir() const { return plan_.run_dir / ".gt-run-slurm"; }
+  [[nodiscard]] std::filesystem::path jobs_path() const { return plan_.run_dir / "gt-run.jobs"; }
+  void refuse_if_jobs_queued(const slurm::Commands& commands);
+  std::string dependency(const Group& group, const std::vector<Group>& groups, const std::vector<std::size_t>& group_of);
+  std::filesystem::path write_job_script(const Group& group);
+  void finish_job(std::size_t k);
 
   const Plan& plan_;
   const RunOptions& options_;
@@ -96,66 +110,20 @@ class Runner {
   std::vector<std::size_t> failed_;           ///< stages that failed, in order
   std::map<pid_t, std::size_t> running_;      ///< child pid -> stage
   int signal_ = 0;                            ///< SIGINT or SIGTERM once received
+  std::vector<std::string> job_;              ///< slurm: per stage, its job ("12" or "12_3")
+  slurm::JobsFile jobs_;                      ///< slurm: what was submitted, saved as gt-run.jobs
 };
 
-Sources Runner::sources(const PlannedStage& stage) {
-  Sources now;
-  now.program_sha256 = cache_.hash(stage.program).value_or("");
-  now.params_sha256 = sha256_hex(stage.params_yaml);
-  bool complete = !now.program_sha256.empty();
-  for (const auto& input : stage.inputs) {
-    now.inputs.push_back(cache_.hash(input.path));
-    complete = complete && now.inputs.back().has_value();
-  }
-  if (complete) {
-    // The fingerprint: program identity, canonical params, input contents in -i order.
-    Sha256 hash;
-    hash.update("graintrace stage fingerprint v1\nprogram " + now.program_sha256 + "\nparams\n" + stage.params_yaml +
-                "inputs\n");
-    for (const auto& input : now.inputs) hash.update(*input + "\n");
-    now.fingerprint = hash.hex();
-  }
-  return now;
-}
+Sources Runner::sources(const PlannedStage& stage) { return stage_sources(stage, cache_); }
 
 std::vector<std::string> Runner::reasons(std::size_t k, const Sources& now, const std::vector<bool>& will_run) {
   const PlannedStage& stage = plan_.stages[k];
-  std::vector<std::string> why;
-  if (options_.force) why.emplace_back("forced");
-  const StageRecord* record = lock_.find(stage.name);
-  if (record == nullptr) {
-    why.emplace_back("never run");
-  } else {
-    if (record->program_sha256 != now.program_sha256) why.emplace_back("program changed");
-    if (record->params_sha256 != now.params_sha256) why.emplace_back("params changed");
-    for (std::size_t i = 0; i < stage.inputs.size(); ++i) {
-      const PlannedInput& input = stage.inputs[i];
-      if (input.producer && will_run[*input.producer]) continue;  // judged again once it has run
-      if (!now.inputs[i])
-        why.push_back("input " + input.label + " missing");
-      else if (i >= record->inputs.size() || record->inputs[i].sha256 != *now.inputs[i])
-        why.push_back("input " + input.label + " changed");
-    }
-    if (record->inputs.size() > stage.inputs.size()) why.emplace_back("inputs removed");
-    for (std::size_t o = 0; o < stage.outputs.size(); ++o) {
-      const auto name = stage.outputs[o].filename().string();
-      const auto hash = cache_.hash(stage.outputs[o]);
-      if (!hash)
-        why.push_back("output " + name + " missing");
-      else if (o >= record->outputs.size() || record->outputs[o].sha256 != *hash)
-        why.push_back("output " + name + " changed");
-    }
-    for (const auto& side : record->side_outputs) {
-      const auto hash = cache_.hash(side.path);
-      const auto name = std::filesystem::path(side.path).lexically_relative(stage.folder).string();
-      if (!hash) why.push_back("output " + name + " missing");
-      else if (*hash != side.sha256) why.push_back("output " + name + " changed");
-    }
-  }
+  std::vector<bool> pending;
+  for (const auto& input : stage.inputs) pending.push_back(input.producer && will_run[*input.producer]);
+  std::vector<std::string> upstream;
   for (const auto u : stage.upstream)
-    if (will_run[u]) why.push_back("upstream " + plan_.stages[u].name + " will run");
-  if (why.empty() && record->fingerprint != now.fingerprint) why.emplace_back("fingerprint changed");
-  return why;
+    if (will_run[u]) upstream.push_back("upstream " + plan_.stages[u].name + " will run");
+  return stale_reasons(stage, lock_.find(stage.name), now, cache_, options_.force, pending, upstream);
 }
 
 int Runner::describe() {
@@ -200,12 +168,12 @@ void Runner::start(std::size_t k) {
   state_[k] = State::running;
 }
 
-void Runner::fail(std::size_t k, int exit_code, const std::string& why) {
+void Runner::fail(std::size_t k, int exit_code, const std::string& why, const std::string& where) {
   state_[k] = State::failed;
   exit_codes_[k] = exit_code;
   failed_.push_back(k);
-  err_ << "gt-run: stage " << plan_.stages[k].name << " failed: " << why << "; log: " << plan_.stages[k].log_file().string()
-       << std::endl;
+  err_ << "gt-run: stage " << plan_.stages[k].name << " failed: " << why << "; "
+       << (where.empty() ? "log: " + plan_.stages[k].log_file().string() : where) << std::endl;
 }
 
 void Runner::finish(std::size_t k, int exit_code) {
@@ -216,28 +184,10 @@ void Runner::finish(std::size_t k, int exit_code) {
     return;
   }
   if (exit_code != 0) return fail(k, exit_code, "exit code " + std::to_string(exit_code));
-  const Sources& now = sources_[k];
-  StageRecord record{now.fingerprint, stage.program.string(), now.program_sha256, now.params_sha256, {}, {}, {}};
-  for (std::size_t i = 0; i < stage.inputs.size(); ++i) record.inputs.push_back({stage.inputs[i].path.string(), *now.inputs[i]});
-  for (const auto& output : stage.outputs) {
-    const auto hash = cache_.hash(output);
-    if (!hash) return fail(k, static_cast<int>(ExitCode::failure), "exited 0 but did not write " + output.string());
-    record.outputs.push_back({output.string(), *hash});
-  }
-  // Side files: whatever else the stage left in its own folder, but the driver's own files.
-  std::error_code ec;
-  std::vector<std::filesystem::path> side;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(stage.folder, ec)) {
-    const auto& path = entry.path();
-    if (!entry.is_regular_file(ec) || path.filename().string().front() == '.') continue;
-    if (path == stage.params_file() || path == stage.log_file()) continue;
-    if (std::find(stage.outputs.begin(), stage.outputs.end(), path) != stage.outputs.end()) continue;
-    side.push_back(path);
-  }
-  std::sort(side.begin(), side.end());
-  for (const auto& path : side)
-    if (const auto hash = cache_.hash(path)) record.side_outputs.push_back({path.string(), *hash});
-  lock_.set(stage.name, std::move(record));
+  std::string missing;
+  auto record = completed_record(stage, sources_[k], cache_, missing);
+  if (!record) return fail(k, static_cast<int>(ExitCode::failure), "exited 0 but did not write " + missing);
+  lock_.set(stage.name, std::move(*record));
   lock_.save();
   cache_.save();
   state_[k] = State::ran;
@@ -310,6 +260,384 @@ int Runner::run() {
   return 0;
 }
 
+void Runner::refuse_if_jobs_queued(const slurm::Commands& commands) {
+  const auto previous = slurm::JobsFile::load(jobs_path());
+  std::vector<std::string> ids, queued;
+  for (const auto& [name, entry] : previous.stages)
+    if (!slurm::is_terminal(entry.state)) ids.push_back(entry.job);
+  if (ids.empty()) return;
+  std::string error;
+  const auto states = slurm::query(commands, ids, error);
+  if (!states) throw bad_input("--executor slurm: squeue failed: " + error);
+  for (const auto& id : ids)
+    if (const auto found = states->find(id); found != states->end() && !slurm::is_terminal(found->second.state))
+      queued.push_back(id);
+  if (!queued.empty())
+    throw bad_input("run directory " + plan_.run_dir.string() + " has SLURM jobs of an earlier gt-run (pid " +
+                    std::to_string(previous.driver_pid) + ") still queued or running: " + join(queued) +
+                    "; wait for them (gt-run --status) or scancel them, then rerun");
+}
+
+std::string Runner::dependency(const Group& group, const std::vector<Group>& groups,
+                               const std::vector<std::size_t>& group_of) {
+  // Per upstream group: an array whose task i feeds this array's task i, for every task,
+  // is one `aftercorr` (each branch waits for its own upstream branch only); otherwise
+  // `afterok` on each upstream job or array task the members read.
+  std::map<std::size_t, std::vector<std::pair<std::size_t, std::size_t>>> feeds;  // upstream group -> (member, upstream)
+  for (const auto m : group.members)
+    for (const auto u : plan_.stages[m].upstream)
+      if (group_of[u] != std::string::npos && !job_[u].empty()) feeds[group_of[u]].emplace_back(m, u);
+  std::vector<std::string> afterok, aftercorr;
+  for (const auto& [g, pairs] : feeds) {
+    const Group& upstream = groups[g];
+    std::set<std::size_t> fed;
+    bool corresponding = group.array && upstream.array;
+    for (const auto& [m, u] : pairs) {
+      corresponding = corresponding && plan_.stages[m].branch == plan_.stages[u].branch;
+      fed.insert(m);
+    }
+    if (corresponding && fed.size() == group.members.size() && pairs.size() == group.members.size()) {
+      aftercorr.push_back(upstream.id);
+      continue;
+    }
+    std::set<std::string> refs;
+    for (const auto& [m, u] : pairs) refs.insert(job_[u]);
+    afterok.insert(afterok.end(), refs.begin(), refs.end());
+  }
+  std::vector<std::string> parts;
+  if (!afterok.empty()) parts.push_back("afterok:" + join(afterok, ":"));
+  if (!aftercorr.empty()) parts.push_back("aftercorr:" + join(aftercorr, ":"));
+  return join(parts, ",");
+}
+
+std::filesystem::path Runner::write_job_script(const Group& group) {
+  const PlannedStage& first = plan_.stages[group.members.front()];
+  const auto self = std::filesystem::read_symlink("/proc/self/exe");
+  const auto spec = [&](std::size_t m) {
+    return job_dir() / (plan_.stages[m].folder.filename().string() + ".job.yaml");
+  };
+  std::string text = "#!/bin/sh\n# SLURM job of gt-run --executor slurm: pipeline " + plan_.pipeline + ", stage " +
+                     (group.array ? first.stage + " (one array task per branch)" : first.name) +
+                     ". gt-run --exec-job judges the stage again,\n# writes its params.yaml and execs the stage program "
+                     "(docs/cluster.md).\n";
+  if (group.array) {
+    text += "case \"$SLURM_ARRAY_TASK_ID\" in\n";
+    for (const auto m : group.members)
+      text += "  " + std::to_string(plan_.stages[m].branch) + ") spec=" + command_line_text({spec(m).string()}) + " ;;  # " +
+              plan_.stages[m].name + "\n";
+    text += "  *) echo \"gt-run job: no branch for array task $SLURM_ARRAY_TASK_ID\" >&2; exit 2 ;;\nesac\n";
+    text += "exec " + command_line_text({self.string(), "--exec-job"}) + " \"$spec\"\n";
+  } else {
+    text += "exec " + command_line_text({self.string(), "--exec-job", spec(group.members.front()).string()}) + "\n";
+  }
+  for (const auto m : group.members)
+    slurm::write_job_spec(spec(m), plan_.stages[m], plan_.run_dir, sources_[m].program_sha256, options_.force);
+  const auto script = job_dir() / ((group.array ? first.stage : first.folder.filename().string()) + ".sh");
+  io::write_text_atomically(script, text);
+  return script;
+}
+
+void Runner::finish_job(std::size_t k) {
+  const PlannedStage& stage = plan_.stages[k];
+  const std::string where = "log: " + stage.log_file().string() + ", job output: " + jobs_.stages[stage.name].output;
+  const auto marker = slurm::read_marker(slurm::marker_path(stage));
+  if (!marker || marker->job != job_[k])
+    return fail(k, static_cast<int>(ExitCode::failure), "job " + job_[k] + " completed but never started the stage", where);
+  sources_[k] = sources(stage);  // its inputs exist now
+  if (marker->fingerprint != sources_[k].fingerprint)
+    return fail(k, static_cast<int>(ExitCode::failure),
+                "job " + job_[k] + " ran with other program, params or inputs than there are now (changed while it ran?)",
+                where);
+  if (!marker->ran) {
+    state_[k] = State::up_to_date;
+    out_ << "up to date " << stage.name << " (job " << job_[k] << " found its inputs as when it last ran)" << std::endl;
+    return;
+  }
+  std::string missing;
+  auto record = completed_record(stage, sources_[k], cache_, missing);
+  if (!record)
+    return fail(k, static_cast<int>(ExitCode::failure), "job " + job_[k] + " exited 0 but did not write " + missing, where);
+  record->job = job_[k];
+  lock_.set(stage.name, std::move(*record));
+  lock_.save();
+  cache_.save();
+  state_[k] = State::ran;
+  exit_codes_[k] = 0;
+  out_ << "done " << stage.name << " (job " << job_[k] << ")" << std::endl;
+}
+
+int Runner::run_slurm() {
+  const auto commands = slurm::find_commands();
+  refuse_if_jobs_queued(commands);
+  const std::size_t count = plan_.stages.size();
+  state_.assign(count, State::waiting);
+  sources_.resize(count);
+  why_.resize(count);
+  exit_codes_.assign(count, 0);
+  job_.assign(count, "");
+  for (std::size_t k = 0; k < count; ++k)
+    if (!selected_[k]) state_[k] = State::not_selected;
+  remove_temporaries(plan_.run_dir);
+
+  // Judge every stage now. A stage below one that will run is submitted too, depending on
+  // that job, and judged again by its own job once its inputs exist (slurm::exec_job).
+  std::vector<bool> will_run(count, false);
+  for (std::size_t k = 0; k < count; ++k) {
+    if (!selected_[k]) continue;
+    const PlannedStage& stage = plan_.stages[k];
+    sources_[k] = sources(stage);
+    why_[k] = reasons(k, sources_[k], will_run);
+    if (why_[k].empty()) {
+      state_[k] = State::up_to_date;
+      out_ << "up to date " << stage.name << std::endl;
+      continue;
+    }
+    will_run[k] = true;
+    state_[k] = State::ready;
+    for (std::size_t i = 0; i < stage.inputs.size(); ++i) {
+      const auto& producer = stage.inputs[i].producer;
+      if (!sources_[k].inputs[i] && !(producer && will_run[*producer]))
+        fail(k, static_cast<int>(ExitCode::bad_input), "input " + stage.inputs[i].path.string() + " does not exist");
+    }
+    if (sources_[k].program_sha256.empty() && state_[k] != State::failed)
+      fail(k, static_cast<int>(ExitCode::bad_input), "program " + stage.program.string() + " is gone");
+  }
+
+  std::vector<Group> groups;
+  std::vector<std::size_t> group_of(count, std::string::npos);
+  std::map<std::string, std::size_t> group_of_stage;
+  if (failed_.empty())
+    for (std::size_t k = 0; k < count; ++k) {
+      if (state_[k] != State::ready) continue;
+      const auto [it, fresh] = group_of_stage.emplace(plan_.stages[k].stage, groups.size());
+      if (fresh) groups.emplace_back();
+      groups[it->second].members.push_back(k);
+      group_of[k] = it->second;
+    }
+
+  SignalBlock signals;
+  std::set<std::size_t> active;  // submitted, not finished
+  if (!groups.empty()) {
+    std::filesystem::create_directories(job_dir());
+    jobs_.driver_pid = getpid();
+    const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    jobs_.submitted = stamp;
+  }
+  const auto cwd = std::filesystem::current_path();
+  for (auto& group : groups) {
+    if (const int sig = signals.wait(0); sig == SIGINT || sig == SIGTERM) {
+      signal_ = sig;
+      break;
+    }
+    group.array = group.members.size() > 1;
+    const PlannedStage& first = plan_.stages[group.members.front()];
+    const auto script = write_job_script(group);
+    const auto output = job_dir() / (group.array ? first.stage + ".%A_%a.out" : first.folder.filename().string() + ".%j.out");
+    std::vector<std::string> args{"--job-name=" + plan_.pipeline + "." + (group.array ? first.stage : first.name),
+                                  "--chdir=" + cwd.string(), "--output=" + output.string(), "--kill-on-invalid-dep=yes"};
+    if (group.array) {
+      std::vector<std::string> tasks;
+      for (const auto m : group.members) tasks.push_back(std::to_string(plan_.stages[m].branch));
+      args.push_back("--array=" + join(tasks, ","));
+    }
+    if (const auto after = dependency(group, groups, group_of); !after.empty()) args.push_back("--dependency=" + after);
+    args.insert(args.end(), options_.sbatch_args.begin(), options_.sbatch_args.end());
+    args.insert(args.end(), first.sbatch_options.begin(), first.sbatch_options.end());
+    args.push_back(script.string());
+    try {
+      group.id = slurm::submit(commands, args);
+    } catch (const Error& e) {
+      for (const auto m : group.members)
+        fail(m, static_cast<int>(ExitCode::bad_input), std::string("sbatch refused its job: ") + e.what(),
+             "job script: " + script.string());
+      break;
+    }
+    std::vector<std::string> argv{"sbatch"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    for (const auto m : group.members) {
+      const PlannedStage& stage = plan_.stages[m];
+      job_[m] = group.array ? group.id + "_" + std::to_string(stage.branch) : group.id;
+      std::string file = output.string();
+      if (group.array) {
+        file.replace(file.find("%A_%a"), 5, job_[m]);
+      } else {
+        file.replace(file.find("%j"), 2, group.id);
+      }
+      jobs_.stages[stage.name] = {job_[m], "SUBMITTED", "", 0, file};
+      state_[m] = State::running;
+      active.insert(m);
+      out_ << "submitted " << stage.name << " as SLURM job " << job_[m] << " (" << join(why_[m], "; ") << ")\n";
+    }
+    out_ << "  " << command_line_text(argv) << std::endl;
+    jobs_.save(jobs_path());
+  }
+  if (signal_ != 0 || !failed_.empty()) {
+    // Interrupted or refused midway: nothing submitted may run.
+    std::vector<std::string> ids;
+    for (const auto& group : groups)
+      if (!group.id.empty()) ids.push_back(group.id);
+    if (!ids.empty()) {
+      err_ << "gt-run: cancelling the " << active.size() << " submitted job(s): " << join(ids) << std::endl;
+      if (const auto error = slurm::cancel(commands, ids, false); !error.empty()) err_ << "gt-run: scancel: " << error << std::endl;
+    }
+  }
+
+  bool cancelled = signal_ != 0 || !failed_.empty();  // we cancelled what is queued
+  int squeue_failures = 0;
+  std::map<std::size_t, int> unseen;
+  const auto active_ids = [&] {
+    std::set<std::string> ids;
+    for (const auto k : active) ids.insert(groups[group_of[k]].id);
+    return std::vector<std::string>(ids.begin(), ids.end());
+  };
+  while (!active.empty()) {
+    const int sig = signals.wait(options_.poll_ms);
+    if (sig == SIGINT || sig == SIGTERM) {
+      if (signal_ != 0) {
+        err_ << "gt-run: second signal: not waiting for the cancelled jobs to end" << std::endl;
+        break;
+      }
+      signal_ = sig;
+      cancelled = true;
+      const auto ids = active_ids();
+      err_ << "gt-run: " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << " received; cancelling " << active.size()
+           << " SLURM job(s): " << join(ids) << std::endl;
+      if (const auto error = slurm::cancel(commands, ids, false); !error.empty()) err_ << "gt-run: scancel: " << error << std::endl;
+    }
+    std::string error;
+    const auto states = slurm::query(commands, active_ids(), error);
+    if (!states) {
+      if (squeue_failures++ % 12 == 0) err_ << "gt-run: squeue failed (" << error << "); asking again" << std::endl;
+      continue;
+    }
+    squeue_failures = 0;
+    bool changed = false;
+    for (auto it = active.begin(); it != active.end();) {
+      const std::size_t k = *it;
+      const PlannedStage& stage = plan_.stages[k];
+      auto& entry = jobs_.stages[stage.name];
+      const auto found = states->find(job_[k]);
+      if (found == states->end()) {
+        if (++unseen[k] < 3) {
+          ++it;
+          continue;
+        }
+        it = active.erase(it);
+        entry.state = "UNKNOWN";
+        changed = true;
+        fail(k, static_cast<int>(ExitCode::failure), "SLURM no longer knows job " + job_[k], "job output: " + entry.output);
+      } else {
+        const auto& [state, reason] = found->second;
+        if (state != entry.state || reason != entry.reason) {
+          if (state == "RUNNING" && entry.state != "RUNNING")
+            out_ << "started " << stage.name << " (job " << job_[k] << ")" << std::endl;
+          entry.state = state;
+          entry.reason = reason == "None" ? "" : reason;
+          changed = true;
+        }
+        if (!slurm::is_terminal(state)) {
+          ++it;
+          continue;
+        }
+        it = active.erase(it);
+        if (state == "COMPLETED") {
+          finish_job(k);
+        } else if (state == "CANCELLED" && cancelled) {
+          state_[k] = State::waiting;  // it runs next time
+          err_ << "gt-run: stage " << stage.name << ": job " << job_[k] << " cancelled" << std::endl;
+        } else {
+          int code = slurm::exit_code(commands, job_[k]).value_or(0);
+          if (code == 0) code = static_cast<int>(ExitCode::failure);
+          entry.exit_code = code;
+          fail(k, code,
+               "job " + job_[k] + " " + state + (entry.reason.empty() ? "" : " (" + entry.reason + ")") + ", exit code " +
+                   std::to_string(code),
+               "log: " + stage.log_file().string() + ", job output: " + entry.output);
+        }
+      }
+      if (!failed_.empty() && !cancelled) {
+        // As under the local executor, a failure starts nothing new: the queued jobs go,
+        // the running ones finish (and are recorded when they succeed).
+        cancelled = true;
+        const auto ids = active_ids();
+        if (!ids.empty()) {
+          err_ << "gt-run: cancelling the jobs not yet started: " << join(ids) << std::endl;
+          if (const auto failure = slurm::cancel(commands, ids, true); !failure.empty())
+            err_ << "gt-run: scancel: " << failure << std::endl;
+        }
+      }
+    }
+    if (changed) jobs_.save(jobs_path());
+  }
+  if (!groups.empty()) jobs_.save(jobs_path());
+  cache_.save();
+  summary();
+  if (signal_ != 0) {
+    err_ << "gt-run: interrupted; the lock file records every stage that completed, rerun to finish" << std::endl;
+    return 128 + signal_;
+  }
+  if (!failed_.empty()) {
+    const int code = exit_codes_[failed_.front()];
+    return code == 2 || code == 3 || code == 4 ? code : 1;
+  }
+  return 0;
+}
+
+int Runner::status() {
+  const std::size_t count = plan_.stages.size();
+  const auto jobs = slurm::JobsFile::load(jobs_path());
+  // Live states of the jobs not yet finished when last recorded, where squeue answers.
+  std::map<std::string, slurm::JobState> live;
+  std::string note;
+  std::vector<std::string> ids;
+  for (const auto& [name, entry] : jobs.stages)
+    if (!slurm::is_terminal(entry.state)) ids.push_back(entry.job);
+  if (!ids.empty()) {
+    try {
+      const auto commands = slurm::find_commands();
+      std::string error;
+      if (const auto states = slurm::query(commands, ids, error)) live = *states;
+      else note = " (squeue failed: " + error + "; states as last recorded)";
+    } catch (const Error& e) {
+      note = std::string(" (") + e.what() + "; states as last recorded)";
+    }
+  }
+  out_ << "status of " << plan_.pipeline << " in " << plan_.run_dir.string();
+  if (!jobs.stages.empty())
+    out_ << "; SLURM jobs submitted " << jobs.submitted << " by gt-run pid " << jobs.driver_pid << note;
+  out_ << ":\n";
+  std::vector<bool> will_run(count, false);
+  for (std::size_t k = 0; k < count; ++k) {
+    const PlannedStage& stage = plan_.stages[k];
+    const auto why = reasons(k, sources(stage), will_run);
+    will_run[k] = !why.empty();
+    const StageRecord* record = lock_.find(stage.name);
+    out_ << "  " << stage.name << ": ";
+    if (why.empty())
+      out_ << "up to date" << (record->job.empty() ? "" : " (made by SLURM job " + record->job + ")");
+    else
+      out_ << "will run: " << join(why, "; ");
+    if (const auto found = jobs.stages.find(stage.name); found != jobs.stages.end()) {
+      const auto& entry = found->second;
+      const bool made_it = why.empty() && record->job == entry.job;
+      std::string state = entry.state, reason = entry.reason;
+      if (const auto now = live.find(entry.job); now != live.end()) {
+        state = now->second.state;
+        reason = now->second.reason == "None" ? "" : now->second.reason;
+      }
+      if (!made_it)
+        out_ << "; job " << entry.job << " " << state << (reason.empty() ? "" : " (" + reason + ")")
+             << (entry.exit_code != 0 ? ", exit code " + std::to_string(entry.exit_code) : "") << ", output "
+             << entry.output;
+    }
+    out_ << "\n";
+  }
+  out_.flush();
+  return 0;
+}
+
 void Runner::summary() {
   std::vector<std::string> ran, up_to_date, failed, not_run;
   for (std::size_t k = 0; k < plan_.stages.size(); ++k) {
@@ -374,6 +702,8 @@ std::vector<bool> select_stages(const Plan& plan, const RunOptions& options) {
 }
 
 int run_plan(const Plan& plan, const RunOptions& options, std::ostream& out, std::ostream& err) {
+  if (options.executor != "local" && options.executor != "slurm")
+    throw bad_input("--executor " + options.executor + ": expected local or slurm");
   if (options.dry_run || options.explain) {
     Runner runner(plan, options, out, err);
     return runner.describe();
@@ -381,7 +711,13 @@ int run_plan(const Plan& plan, const RunOptions& options, std::ostream& out, std
   std::filesystem::create_directories(plan.run_dir);
   const RunDirLock guard(plan.run_dir);
   Runner runner(plan, options, out, err);
-  return runner.run();
+  return options.executor == "slurm" ? runner.run_slurm() : runner.run();
+}
+
+int show_status(const Plan& plan, std::ostream& out) {
+  const RunOptions options;
+  Runner runner(plan, options, out, out);
+  return runner.status();
 }
 
 }  // namespace graintrace::pipeline

@@ -27,6 +27,9 @@ struct StageRecord {
   /// Every other file the stage wrote into its folder (side files: triax.xdmf.h5, report
   /// figures), tracked like outputs: one missing or changed makes the stage stale.
   std::vector<FileRecord> side_outputs;
+  /// The SLURM job that ran it ("1234", or "1234_5" for a task of a job array) under
+  /// `gt-run --executor slurm`; "" when it ran locally.
+  std::string job;
 };
 
 /// The lock file of a run folder.

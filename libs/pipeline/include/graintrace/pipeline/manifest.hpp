@@ -33,6 +33,7 @@ struct StageDef {
   std::vector<std::string> outputs;  ///< file names inside the stage's folder
   YAML::Node params;                 ///< `params:` mapping (undefined when absent)
   YAML::Node sweep;                  ///< `sweep:` mapping of key -> list (undefined when absent)
+  std::vector<std::string> sbatch_options;  ///< from `slurm:`, as sbatch arguments ("--time=1:00:00")
 };
 
 /// A validated manifest.

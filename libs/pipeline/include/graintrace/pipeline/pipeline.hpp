@@ -8,3 +8,5 @@
 #include "graintrace/pipeline/plan.hpp"
 #include "graintrace/pipeline/process.hpp"
 #include "graintrace/pipeline/runner.hpp"
+#include "graintrace/pipeline/slurm.hpp"
+#include "graintrace/pipeline/stage_state.hpp"

@@ -31,6 +31,8 @@ struct PlannedStage {
   std::vector<PlannedInput> inputs;           ///< -i files, in order
   std::vector<std::filesystem::path> outputs; ///< -o files, in order, inside `folder`
   std::vector<std::size_t> upstream;          ///< producing stages, each once
+  std::vector<std::string> sbatch_options;    ///< the stage's `slurm:` options, as sbatch arguments
+  std::size_t branch = 0;                     ///< index among the branches of its manifest stage (0 if unswept)
 
   [[nodiscard]] std::filesystem::path params_file() const { return folder / "params.yaml"; }
   [[nodiscard]] std::filesystem::path log_file() const { return folder / "stage.log"; }

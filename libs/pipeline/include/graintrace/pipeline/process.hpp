@@ -21,8 +21,9 @@ struct Captured {
   std::string output;  ///< everything it wrote to stdout
 };
 
-/// Runs `argv` to completion, capturing its stdout (stderr is passed through).
-[[nodiscard]] Captured run_capture(const std::vector<std::string>& argv);
+/// Runs `argv` to completion, capturing its stdout (and its stderr with `with_stderr`;
+/// otherwise stderr is passed through).
+[[nodiscard]] Captured run_capture(const std::vector<std::string>& argv, bool with_stderr = false);
 
 /// Exit status from a waitpid status: the exit code, or 128 + signal number.
 [[nodiscard]] int exit_code_of(int wait_status);
