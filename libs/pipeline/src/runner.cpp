@@ -546,6 +546,7 @@ int Runner::run_slurm() {
           finish_job(k);
         } else if (state == "CANCELLED" && cancelled) {
           state_[k] = State::waiting;  // it runs next time
+          entry.reason = "cancelled by gt-run";
           err_ << "gt-run: stage " << stage.name << ": job " << job_[k] << " cancelled" << std::endl;
         } else {
           int code = slurm::exit_code(commands, job_[k]).value_or(0);
@@ -708,6 +709,7 @@ int run_plan(const Plan& plan, const RunOptions& options, std::ostream& out, std
     Runner runner(plan, options, out, err);
     return runner.describe();
   }
+  if (options.executor == "slurm") [[maybe_unused]] const auto commands = slurm::find_commands();  // before writing anything
   std::filesystem::create_directories(plan.run_dir);
   const RunDirLock guard(plan.run_dir);
   Runner runner(plan, options, out, err);

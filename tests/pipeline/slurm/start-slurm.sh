@@ -9,7 +9,13 @@
 # stop-slurm.sh DIR, which is safe to run after a failed start too.
 set -uo pipefail
 dir=${1:?usage: start-slurm.sh DIR}
-skip() { echo "start-slurm.sh: SLURM cannot be started here: $*" >&2; exit 77; }
+here=$(cd "$(dirname "$0")" && pwd)
+# Says why on one line, stops whatever this script had started, and exits 77.
+skip() {
+  echo "start-slurm.sh: SLURM cannot be started here: $*" >&2
+  [ -d "$dir" ] && "$here/stop-slurm.sh" "$dir"
+  exit 77
+}
 
 for program in munged mungekey slurmctld slurmd sbatch squeue scontrol scancel sinfo; do
   command -v "$program" >/dev/null 2>&1 || skip "$program not found (Debian: apt-get install slurm-wlm munge)"
@@ -28,16 +34,16 @@ munged --force --socket="$dir/munge/munge.socket" --key-file="$dir/munge/munge.k
   --log-file="$dir/log/munged.log" >"$dir/log/munged.out" 2>&1 ||
   skip "munged did not start: $(tail -n 1 "$dir/log/munged.out" "$dir/log/munged.log" 2>/dev/null | grep -v '^==>' | grep . | tail -n 1)"
 
-# Two free TCP ports for slurmctld and slurmd.
-read -r ctld_port slurmd_port < <(python3 - <<'PY'
-import socket
-ports = []
-sockets = []
-for _ in range(2):
-    s = socket.socket(); s.bind(("127.0.0.1", 0)); ports.append(s.getsockname()[1]); sockets.append(s)
-print(*ports)
-PY
-) || skip "no free TCP ports"
+# Two free TCP ports for slurmctld and slurmd: random ones nothing answers on.
+free_port() {
+  local port
+  for _ in $(seq 50); do
+    port=$((20000 + RANDOM % 40000))
+    (echo >"/dev/tcp/127.0.0.1/$port") 2>/dev/null || { echo "$port"; return 0; }
+  done
+  return 1
+}
+ctld_port=$(free_port) && slurmd_port=$(free_port) && [ "$ctld_port" != "$slurmd_port" ] || skip "no free TCP ports"
 
 node=$(hostname -s)
 cpus=$(nproc)
