@@ -2,6 +2,7 @@
 #include "slurm_cluster.hpp"
 
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "driver_harness.hpp"
@@ -21,10 +22,17 @@ std::string last_line(const std::string& text) {
 }  // namespace
 
 SlurmCluster::SlurmCluster(std::filesystem::path dir) : dir_(std::move(dir)) {
-  const auto started = run_program(".", {"bash", std::string(GT_SLURM_SCRIPTS) + "/start-slurm.sh", dir_.string()});
-  if (started.exit_code != 0) {
-    why_not_ = last_line(started.output);
-    if (why_not_.empty()) why_not_ = "start-slurm.sh exited " + std::to_string(started.exit_code);
+  // Output to a file, not a pipe: the daemons it leaves running would hold a pipe open.
+  std::filesystem::create_directories(dir_);
+  const auto output = dir_ / "start-slurm.out";
+  const pid_t pid = start_program(".", {"bash", std::string(GT_SLURM_SCRIPTS) + "/start-slurm.sh", dir_.string()}, output);
+  const int code = wait_exit(pid, 90000);
+  if (code != 0) {
+    std::ifstream in(output);
+    std::stringstream text;
+    text << in.rdbuf();
+    why_not_ = last_line(text.str());
+    if (why_not_.empty()) why_not_ = "start-slurm.sh exited " + std::to_string(code);
     return;
   }
   setenv("SLURM_CONF", (dir_ / "slurm.conf").c_str(), 1);
