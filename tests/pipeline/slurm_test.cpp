@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 #include <fstream>
 #include <sstream>
 
@@ -161,6 +163,44 @@ TEST(Slurm, InterruptCancelsSubmittedJobs) {
   const auto status = run_driver(box.dir(), {"manifest.yaml", "--status"});
   EXPECT_NE(line_with(status.output, "  slow: will run: never run; job ").find(" CANCELLED (cancelled by gt-run)"),
             std::string::npos) << status.output;
+}
+
+TEST(Slurm, AfterTheDriverIsKilledARerunWaitsForItsJobs) {
+  Sandbox box;
+  GT_START_SLURM_OR_SKIP(cluster, box.path("cluster"));
+  std::filesystem::create_directories(box.path("markers"));
+  const auto manifest = [&](int sleep_ms) {
+    box.write("manifest.yaml", "pipeline: slow\nrun_dir: run\nstages:\n"
+                               "  slow:\n    program: gt-fake-stage\n    outputs: [slow.txt]\n"
+                               "    params: {sleep_ms: " + std::to_string(sleep_ms) + ", marker_dir: " +
+                               box.path("markers").string() + "}\n");
+  };
+  manifest(60000);
+  const pid_t driver = start_driver(box.dir(), {"manifest.yaml", "--executor", "slurm", "--poll-interval", "0.2"},
+                                    box.path("driver.out"));
+  ASSERT_TRUE(wait_for_file(box.path("markers/slow.start"), 60000)) << box.read("driver.out");
+  kill(driver, SIGKILL);
+  ASSERT_EQ(wait_exit(driver), 128 + SIGKILL);
+  // The job runs on; a new driver refuses the run folder while it does, naming it.
+  const auto job = line_with(box.read("driver.out"), "submitted slow as SLURM job ");
+  ASSERT_FALSE(job.empty()) << box.read("driver.out");
+  const auto from = job.find("SLURM job ") + 10;
+  const std::string id = job.substr(from, job.find(" (") - from);
+  const auto refused = run_driver(box.dir(), {"manifest.yaml", "--executor", "slurm"});
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("has SLURM jobs of an earlier gt-run (pid " + std::to_string(driver) +
+                                ") still queued or running: " + id + "; wait for them"),
+            std::string::npos) << refused.output;
+  const auto status = run_driver(box.dir(), {"manifest.yaml", "--status"});
+  EXPECT_NE(line_with(status.output, "  slow: will run: never run; job " + id + " RUNNING").find("output"),
+            std::string::npos) << status.output;
+  // Once it is gone, the rerun submits the stage again.
+  ASSERT_EQ(run_program(box.dir(), {"scancel", id}).exit_code, 0);
+  for (int i = 0; i < 200 && !cluster.queue().empty(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  manifest(0);
+  const auto rerun = run_driver(box.dir(), {"manifest.yaml", "--executor", "slurm", "--poll-interval", "0.2"});
+  EXPECT_EQ(rerun.exit_code, 0) << rerun.output;
+  EXPECT_EQ(submitted(rerun.output), Names{"slow"}) << rerun.output;
 }
 
 TEST(SlurmErrors, MissingSbatchIsOneLineExitTwo) {
