@@ -64,7 +64,7 @@ TEST(SlurmStages, QuickstartAndSweepEqualLocalExecutor) {
                           "    params: {count: 150, solid_fraction: 0.45}\n"
                           "  compact:\n    program: gt-compact\n    inputs: [pack]\n    outputs: [compacted.h5]\n"
                           "  triax:\n    program: gt-triax\n    inputs: [compact]\n    outputs: [triax.h5]\n"
-                          "    params: {final_strain: 0.0005, snapshot_strains: [0.0]}\n"
+                          "    params: {final_strain: 0.0005, snapshot_strains: [0.0], contact_override: true}\n"
                           "    sweep: {friction: [0.3, 0.4, 0.5, 0.6]}\n"
                           "  paraview:\n    program: gt-xdmf\n    inputs: [triax]\n    outputs: [triax.xdmf]\n");
   {
