@@ -396,8 +396,10 @@ int Runner::run_slurm() {
     state_[k] = State::ready;
     for (std::size_t i = 0; i < stage.inputs.size(); ++i) {
       const auto& producer = stage.inputs[i].producer;
-      if (!sources_[k].inputs[i] && !(producer && will_run[*producer]))
+      if (!sources_[k].inputs[i] && !(producer && will_run[*producer])) {
         fail(k, static_cast<int>(ExitCode::bad_input), "input " + stage.inputs[i].path.string() + " does not exist");
+        break;
+      }
     }
     if (sources_[k].program_sha256.empty() && state_[k] != State::failed)
       fail(k, static_cast<int>(ExitCode::bad_input), "program " + stage.program.string() + " is gone");
