@@ -5,8 +5,10 @@
 # - chromium: the report checked in a real browser (GtReport.HeadlessChromium...).
 # - paraview, python3-paraview (pvpython), xvfb, xauth: the XDMF opened in ParaView 5.11 and
 #   the shipped script's screenshot (GtXdmfParaView.*). Debian's ParaView renders through X
-#   only (no EGL or OSMesa build), so without a display the tests run pvpython under xvfb-run.
+#   only (no EGL or OSMesa build), so without a display the tests run pvpython under Xvfb.
 #   On top of the rest, about 260 packages and 250 MB to download (1.4 GB installed).
+# - slurm-wlm, munge: the slurm executor's tests start a single-node cluster of their own
+#   (tests/pipeline/slurm/start-slurm.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/install-packages.sh setup-extras chromium paraview python3-paraview xvfb xauth
+scripts/install-packages.sh setup-extras chromium paraview python3-paraview xvfb xauth slurm-wlm munge
