@@ -82,6 +82,8 @@ class Runner {
   void finish(std::size_t k, int exit_code);
   void fail(std::size_t k, int exit_code, const std::string& why, const std::string& where = "");
   void summary();
+  /// Saves the hash cache, prints the summary and gives the driver's exit code (both executors).
+  int conclude();
   /// The slurm executor's stages grouped into submissions: the stale branches of one
   /// manifest stage go in one job array.
   struct Group {
@@ -247,17 +249,7 @@ int Runner::run() {
       }
     }
   }
-  cache_.save();
-  summary();
-  if (signal_ != 0) {
-    err_ << "gt-run: interrupted; the lock file records every stage that completed, rerun to finish" << std::endl;
-    return 128 + signal_;
-  }
-  if (!failed_.empty()) {
-    const int code = exit_codes_[failed_.front()];
-    return code == 2 || code == 3 || code == 4 ? code : 1;
-  }
-  return 0;
+  return conclude();
 }
 
 void Runner::refuse_if_jobs_queued(const slurm::Commands& commands) {
@@ -575,17 +567,7 @@ int Runner::run_slurm() {
     if (changed) jobs_.save(jobs_path());
   }
   if (!groups.empty()) jobs_.save(jobs_path());
-  cache_.save();
-  summary();
-  if (signal_ != 0) {
-    err_ << "gt-run: interrupted; the lock file records every stage that completed, rerun to finish" << std::endl;
-    return 128 + signal_;
-  }
-  if (!failed_.empty()) {
-    const int code = exit_codes_[failed_.front()];
-    return code == 2 || code == 3 || code == 4 ? code : 1;
-  }
-  return 0;
+  return conclude();
 }
 
 int Runner::status() {
@@ -638,6 +620,20 @@ int Runner::status() {
     out_ << "\n";
   }
   out_.flush();
+  return 0;
+}
+
+int Runner::conclude() {
+  cache_.save();
+  summary();
+  if (signal_ != 0) {
+    err_ << "gt-run: interrupted; the lock file records every stage that completed, rerun to finish" << std::endl;
+    return 128 + signal_;
+  }
+  if (!failed_.empty()) {
+    const int code = exit_codes_[failed_.front()];
+    return code == 2 || code == 3 || code == 4 ? code : 1;
+  }
   return 0;
 }
 
