@@ -28,6 +28,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 using namespace graintrace;
 
@@ -38,6 +40,35 @@ struct CompactionSearch {
   bool reached;                ///< target reached (or none set): the law's friction is back
   double used_friction = 0;    ///< compaction friction at that moment
   std::int64_t changed_at = 0; ///< step of the last friction change
+  /// Each settled friction stage: its void ratio and its steps (for the progress forecast).
+  std::vector<std::pair<double, std::int64_t>> settled;
+
+  /// What the search has still to do after the stage in progress, for the ETA: the friction
+  /// stages so far give the void ratio one lowering removes and the steps one takes (the
+  /// first, from the gas, is longer and not counted); the last lowering's stage includes
+  /// re-equilibrating at the restored friction.
+  [[nodiscard]] stages::Outlook outlook(double void_ratio, double target, double tolerance,
+                                        std::int64_t earliest_end) const {
+    stages::Outlook out;
+    out.earliest_end = earliest_end;
+    if (reached) return out;
+    if (settled.size() < 2) {
+      out.steps_after = std::nullopt;
+      out.note = fmt::format("friction lowerings until e {:.4f} reaches {:.4f} (how many is known once one has settled)",
+                             void_ratio, target);
+      return out;
+    }
+    const auto lowerings = static_cast<double>(settled.size() - 1);
+    const double per_lowering = (settled.front().first - settled.back().first) / lowerings;
+    double steps = 0;
+    for (std::size_t k = 1; k < settled.size(); ++k) steps += static_cast<double>(settled[k].second);
+    steps /= lowerings;
+    const double more = std::max(1.0, std::round((void_ratio - target - tolerance) / std::max(per_lowering, 1e-12)));
+    out.steps_after = more * steps;
+    out.note = fmt::format("about {:.0f} more friction stage(s) of {:.3g} steps (e falls {:.2g} per lowering)", more,
+                           steps, per_lowering);
+    return out;
+  }
 };
 }  // namespace
 
@@ -104,7 +135,7 @@ int main(int argc, char** argv) {
     // target has been reached (law friction restored). Both travel in checkpoints.
     const double target_e = params.real("target_void_ratio");
     const double law_friction = system.law.value("friction");
-    CompactionSearch search{law_friction, target_e <= 0, law_friction, system.step};
+    CompactionSearch search{law_friction, target_e <= 0, law_friction, system.step, {}};
     // Resume from a checkpoint of this very run; write one every checkpoint_minutes.
     stages::Checkpointer checkpoints(context.output, context.provenance, params.real("checkpoint_minutes"));
     if (context.resume)
@@ -123,12 +154,14 @@ int main(int argc, char** argv) {
           records.set_attribute("friction_changed_at", search.changed_at);
         });
     };
+    stages::Progress progress("compact", mode == "servo" ? max_steps : params.integer("steps"));
+    progress.convergence().restart(search.changed_at);  // the friction stage in progress began there
     auto set_friction = [&](double mu) {
       system.law.values.at("friction") = mu;
       search.friction = mu;
       search.changed_at = system.step;
+      progress.convergence().restart(system.step);
     };
-    stages::Progress progress("compact", mode == "servo" ? max_steps : params.integer("steps"));
     dem::Diagnostics d;
     bool converged = mode == "fixed";
     if (mode == "fixed") {
@@ -170,22 +203,29 @@ int main(int argc, char** argv) {
         maybe_checkpoint();
         // No percentage of max_steps: the run ends on convergence, so the line gives the distance
         // of each measure to its tolerance and an ETA extrapolated from them (or none).
+        // A packing far from carrying the target (a gas, or collapsing under a lowered friction)
+        // starts the decay of its measures afresh.
+        if (error > 0.5) progress.convergence().restart(system.step);
+        constexpr std::int64_t k_respond = 5;
         progress.update_converging(
+            system.step,
             fmt::format("step {}, p {:.4g} Pa, e {:.4f}, Z {:.2f} (no rattlers), friction {:.3g}",
                         system.step - first_step, d.pressure, d.void_ratio, d.coordination_no_rattlers,
                         search.friction),
             {{"p error", error, params.real("pressure_tolerance")},
              {"unbalanced", d.unbalanced_force_ratio, params.real("unbalanced_tolerance")},
-             {"Ek/Ee", d.kinetic_to_elastic, params.real("kinetic_tolerance")}});
+             {"Ek/Ee", d.kinetic_to_elastic, params.real("kinetic_tolerance")}},
+            search.outlook(d.void_ratio, target_e, params.real("void_ratio_tolerance"),
+                           search.changed_at + k_respond * check_interval));
         // A packing gets k_respond check intervals to respond to a lowered friction before it
         // counts as settled under it (in the first ones after the change it may not have moved).
-        constexpr std::int64_t k_respond = 5;
         if (!(load_bearing && system.step - search.changed_at >= k_respond * check_interval &&
               error < params.real("pressure_tolerance") &&
               d.unbalanced_force_ratio < params.real("unbalanced_tolerance") &&
               d.kinetic_to_elastic < params.real("kinetic_tolerance")))
           continue;
         // Settled at the target pressure under the friction in force.
+        search.settled.emplace_back(d.void_ratio, system.step - search.changed_at);
         if (search.reached) {
           converged = true;
           break;

@@ -278,6 +278,7 @@ int main(int argc, char** argv) {
       if (tracks.enabled()) tracks.update(axial());
     }
     const auto fixed_steps = params.integer("steps");
+    const std::int64_t resumed_step = system.step;  // the rate counts this process's steps only
     while (mode == "triaxial" ? axial() < final_strain : system.step - first_step < fixed_steps) {
       simulation.step(1);
       const bool checked = (system.step - first_step) % strong_check == 0;
@@ -293,7 +294,7 @@ int main(int argc, char** argv) {
                         fmt::format("-eps11 {:.4f}, p {:.4g} Pa, q/p {:.4f}, confinement error {:+.2e}, {:.3g} steps/s",
                                     axial(), simulation.stress().trace() / 3, stress_ratio(simulation.stress()),
                                     servo.relative_error(),
-                                    static_cast<double>(system.step - first_step) / std::max(elapsed, 1e-9)));
+                                    static_cast<double>(system.step - resumed_step) / std::max(elapsed, 1e-9)));
       }
     }
     if ((system.step - first_step) % series_interval != 0) record(true);

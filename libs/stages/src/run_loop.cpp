@@ -74,61 +74,99 @@ Progress::Progress(std::string what, double total)
     : what_(std::move(what)), total_(total), terminal_(isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()), last_line_(start_) {}
 
-void ConvergenceEta::add(double seconds, const std::vector<Convergence>& measures) {
-  samples_.emplace_back(seconds, measures);
-  while (samples_.size() > window_) samples_.pop_front();
+void ConvergenceEta::restart(std::int64_t step) {
+  phase_start_ = step;
+  samples_.clear();
+}
+
+void ConvergenceEta::add(std::int64_t step, double seconds, const std::vector<Convergence>& measures) {
+  if (step <= phase_start_) return;  // the sample that starts the phase carries no decay
+  samples_.push_back({step, seconds, measures});
+  // Keep the later half of the phase: the samples at least half-way from its start to now.
+  const double half = 0.5 * static_cast<double>(step - phase_start_);
+  while (!samples_.empty() && static_cast<double>(samples_.front().step - phase_start_) < half) samples_.pop_front();
 }
 
 namespace {
 
-// d ln(value) / ds of measure `m` by least squares over the samples; nullopt when it cannot be
-// fitted (a value not positive or not finite, or all samples at one time).
-template <class Samples>
-std::optional<double> log_slope(const Samples& samples, std::size_t m) {
-  double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
-  for (const auto& [t, measures] : samples) {
-    if (m >= measures.size() || !(measures[m].value > 0) || !std::isfinite(measures[m].value)) return std::nullopt;
-    const double y = std::log(measures[m].value);
-    n += 1, st += t, sy += y, stt += t * t, sty += t * y;
-  }
-  const double denominator = n * stt - st * st;
-  if (!(denominator > 0)) return std::nullopt;
-  return (n * sty - st * sy) / denominator;
-}
-
 // A measure counts as converging when its fit falls by at least 10 % over the window: a
 // saturated measure (the pressure error near 1 while the packing is still a gas) gives none.
 constexpr double k_min_log_drop = 0.09531017980432486;  // ln 1.1
+// Samples needed in the window (the later half of the phase) before an estimate: with fewer,
+// the steep drop just after a jam reads as a shallow power law (4.8x too long on the
+// quickstart scene with 3).
+constexpr std::size_t k_min_samples = 5;
+
+struct PowerFit {
+  double slope;  ///< d ln(value) / d ln(n - n0)
+  double span;   ///< ln(n - n0) over the window
+};
+
+// The fit of measure `m` by least squares; nullopt when it cannot be fitted (a value not
+// positive or not finite, or all samples at one step).
+template <class Samples>
+std::optional<PowerFit> power_fit(const Samples& samples, std::size_t m, std::int64_t phase_start) {
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const auto& sample : samples) {
+    const auto& measures = sample.measures;
+    if (m >= measures.size() || !(measures[m].value > 0) || !std::isfinite(measures[m].value)) return std::nullopt;
+    const double x = std::log(static_cast<double>(sample.step - phase_start));
+    const double y = std::log(measures[m].value);
+    n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  const double denominator = n * sxx - sx * sx;
+  if (!(denominator > 0)) return std::nullopt;
+  const double span = std::log(static_cast<double>(samples.back().step - phase_start) /
+                               static_cast<double>(samples.front().step - phase_start));
+  return PowerFit{(n * sxy - sx * sy) / denominator, span};
+}
 
 }  // namespace
 
-std::optional<double> ConvergenceEta::eta() const {
-  if (samples_.size() < 3) return std::nullopt;
-  const auto& now = samples_.back();
-  const double span = now.first - samples_.front().first;
-  double latest = 0;
-  for (std::size_t m = 0; m < now.second.size(); ++m) {
-    const Convergence& c = now.second[m];
+std::vector<std::size_t> ConvergenceEta::stalled() const {
+  std::vector<std::size_t> out;
+  for (std::size_t m = 0; m < samples_.back().measures.size(); ++m) {
+    const Convergence& c = samples_.back().measures[m];
     if (c.value < c.tolerance) continue;
-    const auto slope = log_slope(samples_, m);
-    if (!slope || !(-*slope * span >= k_min_log_drop)) return std::nullopt;
-    latest = std::max(latest, (std::log(c.value) - std::log(c.tolerance)) / -*slope);
+    const auto fit = power_fit(samples_, m, phase_start_);
+    if (!fit || !(-fit->slope * fit->span >= k_min_log_drop)) out.push_back(m);
   }
-  return latest;
+  return out;
+}
+
+std::optional<double> ConvergenceEta::steps_left() const {
+  if (samples_.size() < k_min_samples || !stalled().empty()) return std::nullopt;
+  const Sample& now = samples_.back();
+  const double elapsed = static_cast<double>(now.step - phase_start_);
+  double latest = elapsed;
+  for (std::size_t m = 0; m < now.measures.size(); ++m) {
+    const Convergence& c = now.measures[m];
+    if (c.value < c.tolerance) continue;
+    const double slope = power_fit(samples_, m, phase_start_)->slope;
+    latest = std::max(latest, elapsed * std::exp((std::log(c.tolerance) - std::log(c.value)) / slope));
+  }
+  return latest - elapsed;
+}
+
+std::optional<double> ConvergenceEta::seconds_per_step() const {
+  if (samples_.size() < 2) return std::nullopt;
+  const auto steps = static_cast<double>(samples_.back().step - samples_.front().step);
+  return (samples_.back().seconds - samples_.front().seconds) / steps;
+}
+
+std::optional<double> ConvergenceEta::eta() const {
+  const auto steps = steps_left();
+  if (!steps) return std::nullopt;
+  return *steps * *seconds_per_step();
 }
 
 std::string ConvergenceEta::why_none() const {
   if (eta()) return "";
-  if (samples_.size() < 3) return fmt::format("{} of 3 samples", samples_.size());
-  const double span = samples_.back().first - samples_.front().first;
-  std::string stalled;
-  for (std::size_t m = 0; m < samples_.back().second.size(); ++m) {
-    const Convergence& c = samples_.back().second[m];
-    if (c.value < c.tolerance) continue;
-    const auto slope = log_slope(samples_, m);
-    if (!slope || !(-*slope * span >= k_min_log_drop)) stalled += (stalled.empty() ? "" : ", ") + c.name;
-  }
-  return fmt::format("{} not falling by 10 % over the last {} samples", stalled, samples_.size());
+  if (samples_.size() < k_min_samples)
+    return fmt::format("{} of {} samples in this phase", samples_.size(), k_min_samples);
+  std::string names;
+  for (std::size_t m : stalled()) names += (names.empty() ? "" : ", ") + samples_.back().measures[m].name;
+  return fmt::format("{} not falling by 10 % over the last {} samples", names, samples_.size());
 }
 
 std::string describe_distances(const std::vector<Convergence>& measures) {
@@ -158,21 +196,33 @@ void Progress::emit(const std::string& line, bool due) {
 
 void Progress::update(double done, const std::string& status) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (!first_) first_ = {done, elapsed};
   const double fraction = total_ > 0 ? std::min(1.0, done / total_) : 0.0;
   std::string eta = "?";
-  if (fraction > 0 && fraction < 1) eta = fmt::format("{:.0f} s", elapsed * (1 - fraction) / fraction);
+  const double rate = (done - first_->first) / (elapsed - first_->second);  // units per second
+  if (fraction < 1 && rate > 0 && std::isfinite(rate)) eta = fmt::format("{:.0f} s", (total_ - done) / rate);
   const std::string line = fmt::format("{} {:5.1f}% | {} | elapsed {:.0f} s, ETA {}", what_, 100 * fraction, status, elapsed, eta);
   const bool due = fraction - last_fraction_ >= 0.05;
   if (due && !terminal_) last_fraction_ = fraction;
   emit(line, due);
 }
 
-void Progress::update_converging(const std::string& status, const std::vector<Convergence>& measures) {
+void Progress::update_converging(std::int64_t step, const std::string& status, const std::vector<Convergence>& measures,
+                                 const Outlook& outlook) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  convergence_.add(elapsed, measures);
-  const auto eta = convergence_.eta();
-  const std::string eta_text = eta ? fmt::format("ETA {:.0f} s (extrapolated from the measures)", *eta)
-                                   : "no ETA (" + convergence_.why_none() + ")";
+  convergence_.add(step, elapsed, measures);
+  std::string eta_text;
+  if (const auto left = convergence_.steps_left()) {
+    const double per_step = *convergence_.seconds_per_step();
+    const double phase = std::max(*left, static_cast<double>(outlook.earliest_end - step)) * per_step;
+    const std::string then = outlook.note.empty() ? "" : ", then " + outlook.note;
+    eta_text = outlook.steps_after
+                   ? fmt::format("ETA {:.0f} s (this phase {:.0f} s{}; extrapolated from the measures)",
+                                 phase + *outlook.steps_after * per_step, phase, then)
+                   : fmt::format("no ETA for the stage: this phase {:.0f} s{}", phase, then);
+  } else {
+    eta_text = "no ETA (" + convergence_.why_none() + ")";
+  }
   emit(fmt::format("{} | {} | {} | elapsed {:.0f} s, {}", what_, status, describe_distances(measures), elapsed, eta_text),
        false);
 }

@@ -8,6 +8,7 @@
 #include <graintrace/io/h5.hpp>
 
 #include <chrono>
+#include <cstdint>
 #include <deque>
 #include <filesystem>
 #include <functional>
@@ -26,25 +27,51 @@ struct Convergence {
   double tolerance;  ///< converged when value < tolerance
 };
 
-/// The time left until every measure is under its tolerance, from the measures themselves:
-/// the log of each measure still above its tolerance is fitted by least squares against wall
-/// time over the last `window` samples and extrapolated to the log of its tolerance; the
-/// estimate is the latest of these. None while fewer than 3 samples are in, or while a
-/// measure above its tolerance does not fall by at least 10 % over the window (then no
-/// honest estimate exists: e.g. the pressure error stays near 1 while the packing is a gas).
+/// The time left until every measure is under its tolerance, from the measures themselves.
+/// A relaxing packing's measures decay like a power of the steps since the disturbance that
+/// started the phase (a jam, a friction change), not exponentially: on the paper scene
+/// kinetic/elastic energy falls as (n - n0)^-1.5 for 10^5 steps, where an exponential fit
+/// underestimates the time left 2-5 times. So the log of each measure still above its
+/// tolerance is fitted by least squares against log(n - n0) over the later half of the phase
+/// (scale-free, so the fast early drop does not dominate) and extrapolated to the log of its
+/// tolerance; the phase ends when the last one gets there. Steps are converted to seconds at
+/// the rate measured over the same samples, so a change of machine load costs the estimate
+/// only until the window has moved on. None while fewer than 5 samples are in the window, or
+/// while a measure above its tolerance does not fall by at least 10 % over it (then no honest
+/// estimate exists: e.g. the pressure error stays near 1 while the packing is a gas).
 class ConvergenceEta {
  public:
-  explicit ConvergenceEta(std::size_t window = 10) : window_(window) {}
-  /// Adds a sample taken `seconds` after the start.
-  void add(double seconds, const std::vector<Convergence>& measures);
-  /// Seconds left from the latest sample; nullopt when none can be given (see `why_none`).
+  /// Starts a new phase at `step`: the measures restart their decay from here.
+  void restart(std::int64_t step);
+  /// Adds a sample at `step`, taken `seconds` after the start.
+  void add(std::int64_t step, double seconds, const std::vector<Convergence>& measures);
+  /// Steps left in the phase from the latest sample; nullopt when none can be given (see `why_none`).
+  [[nodiscard]] std::optional<double> steps_left() const;
+  /// Wall seconds per step over the fit window (nullopt before two samples).
+  [[nodiscard]] std::optional<double> seconds_per_step() const;
+  /// Seconds left in the phase (steps_left at seconds_per_step).
   [[nodiscard]] std::optional<double> eta() const;
   /// Why eta() has no value ("" when it has one).
   [[nodiscard]] std::string why_none() const;
 
  private:
-  std::size_t window_;
-  std::deque<std::pair<double, std::vector<Convergence>>> samples_;
+  struct Sample {
+    std::int64_t step;
+    double seconds;
+    std::vector<Convergence> measures;
+  };
+  // Indices of the measures above tolerance that do not fall by 10 % over the window.
+  [[nodiscard]] std::vector<std::size_t> stalled() const;
+  std::int64_t phase_start_ = 0;
+  std::deque<Sample> samples_;  ///< the later half of the phase
+};
+
+/// What follows the current phase of a converging stage, for its ETA (gt-compact's friction
+/// search: more friction stages to come).
+struct Outlook {
+  std::optional<double> steps_after = 0.0;  ///< expected steps after this phase; nullopt: unknown
+  std::string note;                         ///< what follows, or why it is unknown ("" for nothing)
+  std::int64_t earliest_end = 0;            ///< the phase cannot end before this step
 };
 
 /// "p error 3.10e-02 > 1e-02 (3.1x)" or "Ek/Ee 5.00e-04 < 1e-03 met", one per measure, comma-separated.
@@ -54,12 +81,16 @@ class Progress {
  public:
   /// `total` units of work (steps or strain in any unit); 0 when unknown.
   Progress(std::string what, double total);
-  /// Reports `done` units with a status text; prints only when due.
+  /// Reports `done` units with a status text; prints only when due. The ETA is the work left at
+  /// the rate since the first update (so a resumed run is not credited with the work before it).
   void update(double done, const std::string& status);
   /// For a stage that stops on convergence, not after a known amount of work: the line shows
-  /// `status`, the distance of each measure to its tolerance and ConvergenceEta's estimate
-  /// (or none, and why); no percentage.
-  void update_converging(const std::string& status, const std::vector<Convergence>& measures);
+  /// `status`, the distance of each measure to its tolerance and the ETA (ConvergenceEta's
+  /// estimate for this phase plus `outlook`'s further steps), or none and why; no percentage.
+  void update_converging(std::int64_t step, const std::string& status, const std::vector<Convergence>& measures,
+                         const Outlook& outlook = {});
+  /// The convergence estimator (to start a phase).
+  ConvergenceEta& convergence() { return convergence_; }
 
  private:
   void emit(const std::string& line, bool due);
@@ -70,6 +101,9 @@ class Progress {
   bool terminal_;
   std::chrono::steady_clock::time_point start_, last_line_;
   double last_fraction_ = 0;
+  // The work done and the time at the first update: a resumed stage's rate counts only the
+  // work done since it started.
+  std::optional<std::pair<double, double>> first_;
 };
 
 /// Logs the kernel's time split (neighbour, force, gather, integrate, other) and throughput.
