@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -427,6 +428,55 @@ void check_in_paraview(const std::string& pvpython, const std::filesystem::path&
   EXPECT_GE(std::stoi(colours.substr(colours.find('=') + 1)), 50) << "too few colours: no shading or colour map";
 }
 
+// The ParaView GUI itself (`paraview <stem>_paraview.py`, what the README tells a user to type):
+// the GUI runs a script given on its command line without __file__, so the shipped script must
+// find the XDMF on its own. gui_wrap.py runs it exactly so inside the GUI (--dr: no saved
+// settings, so no first-start dialog blocks it), lists the pipeline it built, saves what the
+// GUI's view shows and quits; the picture must be a drawing, as the pvpython one.
+void check_in_paraview_gui(const std::string& pvpython, const std::filesystem::path& folder, const std::string& xdmf) {
+  const std::string gui = std::filesystem::path(pvpython).parent_path().empty()
+                              ? std::string("paraview")
+                              : (std::filesystem::path(pvpython).parent_path() / "paraview").string();
+  if (std::system(("command -v " + gui + " > /dev/null 2>&1").c_str()) != 0)
+    GTEST_SKIP() << "the ParaView GUI (paraview) is not installed beside pvpython: the GUI path was not opened";
+  const std::string prefix = display_prefix(folder);
+  if (prefix == "none") GTEST_SKIP() << "no X display and no Xvfb: the ParaView GUI was not opened";
+  const std::string dir = folder.string();
+  const std::string stem = xdmf.substr(0, xdmf.rfind('.'));
+  std::ofstream(folder / "gui_wrap.py") << "import os, traceback\n"
+                                           "log = open(" << std::quoted(dir + "/gui.log") << ", 'w')\n"
+                                           "try:\n"
+                                           "    code = open(" << std::quoted(dir + "/" + stem + "_paraview.py") << ").read()\n"
+                                           "    exec(compile(code, 'shipped', 'exec'), {'__name__': '__main__'})\n"
+                                           "    from paraview.simple import GetSources, GetActiveView, SaveScreenshot\n"
+                                           "    log.write('GT-GUI sources %s\\n' % sorted(k[0] for k in GetSources().keys()))\n"
+                                           "    SaveScreenshot(" << std::quoted(dir + "/gui.png") << ", GetActiveView(), ImageResolution=[1280, 960])\n"
+                                           "    log.write('GT-GUI saved\\n')\n"
+                                           "except BaseException:\n"
+                                           "    log.write(traceback.format_exc())\n"
+                                           "log.close()\n"
+                                           "os._exit(0)\n";
+  const std::string run = "cd / && timeout 400 " + prefix + gui + " --dr " + dir + "/gui_wrap.py > " + dir +
+                          "/gui.out 2>&1";
+  ASSERT_EQ(std::system(run.c_str()), 0) << run << "\n" << read_text(folder / "gui.out");
+  const std::string log = read_text(folder / "gui.log");
+  ASSERT_NE(log.find("GT-GUI saved"), std::string::npos) << log;
+  for (const char* source : {"'spheres (radius)'", "'contacts'", "'strong contacts (normal force > mean)'", "'cell'"})
+    EXPECT_NE(log.find(source), std::string::npos) << source << " missing from the GUI's pipeline: " << log;
+  const std::string png = "cd / && timeout 60 " + pvpython + " " + dir + "/png_check.py " + dir + "/gui.png > " + dir +
+                          "/gui_png.out 2>&1";
+  ASSERT_EQ(std::system(png.c_str()), 0) << read_text(folder / "gui_png.out");
+  const std::string out = read_text(folder / "gui_png.out");
+  const auto at = out.find("GT-PNG ");
+  ASSERT_NE(at, std::string::npos) << out;
+  std::istringstream line(out.substr(at + 7));
+  std::string size, drawn, colours;
+  line >> size >> drawn >> colours;
+  SCOPED_TRACE("GUI " + out.substr(at));
+  EXPECT_GE(std::stod(drawn.substr(drawn.find('=') + 1)), 0.05) << "the GUI's view is (nearly) blank";
+  EXPECT_GE(std::stoi(colours.substr(colours.find('=') + 1)), 50) << "too few colours in the GUI's view";
+}
+
 }  // namespace
 
 TEST(GtXdmfParaView, CraftedRunReadsBackAtEveryTimeStepAndTheScriptDraws) {
@@ -508,5 +558,7 @@ TEST(GtXdmfParaView, TinyQuickstartRunReadsBackAtEveryTimeStepAndTheScriptDraws)
     EXPECT_GT(s.contacts, 100u) << "a compacted packing has its contact network";
   }
   check_in_paraview(pvpython, scratch("qs/paraview"), "triax.xdmf", steps, 0.05);
+  if (HasFatalFailure() || IsSkipped()) return;
+  check_in_paraview_gui(pvpython, scratch("qs/paraview"), "triax.xdmf");
 }
 #endif

@@ -199,8 +199,12 @@ void Progress::update(double done, const std::string& status) {
   if (!first_) first_ = {done, elapsed};
   const double fraction = total_ > 0 ? std::min(1.0, done / total_) : 0.0;
   std::string eta = "?";
-  const double rate = (done - first_->first) / (elapsed - first_->second);  // units per second
-  if (fraction < 1 && rate > 0 && std::isfinite(rate)) eta = fmt::format("{:.0f} s", (total_ - done) / rate);
+  // The rate over this process's work, once there is enough of it to measure: 10 s and 1 % of
+  // the total (over the first seconds a rate reads up to 3x high on a loaded machine).
+  const double measured = elapsed - first_->second;
+  const double rate = (done - first_->first) / measured;  // units per second
+  if (fraction < 1 && measured >= 10 && done - first_->first >= 0.01 * total_ && rate > 0 && std::isfinite(rate))
+    eta = fmt::format("{:.0f} s", (total_ - done) / rate);
   const std::string line = fmt::format("{} {:5.1f}% | {} | elapsed {:.0f} s, ETA {}", what_, 100 * fraction, status, elapsed, eta);
   const bool due = fraction - last_fraction_ >= 0.05;
   if (due && !terminal_) last_fraction_ = fraction;
