@@ -123,6 +123,14 @@ int main(int argc, char** argv) {
       stages::check_strain_per_step(params.real("max_strain_rate"), simulation.time_step(),
                                     "key 'max_strain_rate' = " + format_real(params.real("max_strain_rate")));
       stages::check_material_for_pressure(system, target, params.real("max_overlap_ratio"), "target_pressure");
+      // Frictionless and undamped, nothing dissipates: the packing rings for ever at the target
+      // pressure (150 spheres: kinetic/elastic still 1.06 after 6.3e6 steps, bench/extremes).
+      auto law_value = [&](const char* name) { return system.law.has(name) ? system.law.value(name) : 0.0; };
+      if (law_value("friction") == 0 && law_value("normal_damping_ratio") == 0 && law_value("body_damping_ratio") == 0 &&
+          params.real("local_damping") == 0)
+        throw bad_input("key 'friction' = 0 with keys 'normal_damping_ratio', 'body_damping_ratio' and 'local_damping' "
+                        "all 0: nothing dissipates energy, so the packing can never come to rest at target_pressure "
+                        "(give one of them a value, e.g. normal_damping_ratio=0.03)");
     }
     dem::IsotropicServo servo({target, params.real("relaxation_time"), params.real("max_strain_rate")});
     if (mode == "servo") {

@@ -163,6 +163,8 @@ TEST(Messages, SoftMaterialAndOversizedTimeStepNameTheirKeys) {
                   {"time step", "force_time_step"});
   expect_one_line(run("gt-compact --log-level error -i p.h5 -o x.h5 --set time_step=1e-3 --set force_time_step=true"),
                   2, {"max_strain_rate", "per step"});
+  expect_one_line(run("gt-compact --log-level error -i p.h5 -o x.h5 --set friction=0"), 2,
+                  {"friction", "normal_damping_ratio", "local_damping", "nothing dissipates"});
   EXPECT_FALSE(fs::exists(dir() / "x.h5"));
 }
 
