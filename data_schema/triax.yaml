@@ -41,6 +41,17 @@ description: >
   default), passed = 1 when all four are below their bounds; and what the lateral servo did:
   rms and max of the relative p error over every step and its cumulative pressure-error
   work (/series/servo_work at the end).
+  A LAMMPS-made file (gt-lammps; docs/lammps.md) has the same layout and an extra group
+  /lammps (the LAMMPS version line, MPI ranks, the command, the whole input script, and
+  `differences`: one sentence per way the file differs from gt-triax's). What it lacks:
+  no strong/weak crossings (kinds 2, 3: fix pair/tracker records creation and break only;
+  /journal attribute strong_check_interval is 0), journal normal_force and
+  mean_normal_force 0, no /tracks, tangential forces, tangential displacements, sliding
+  flags and /contacts/history 0 (LAMMPS 29 Sep 2021 gives no tangential force through
+  compute pair/local under pair_style hybrid/overlay, which pair/tracker needs), and NaN in
+  /series coordination_no_rattlers, elastic_energy, friction_work, rescale_work,
+  energy_balance_error, unbalanced_force_ratio and sliding_fraction (pair granular books
+  none of them): those datasets allow NaN for this reason only.
 dimensions:
   T: series samples
   E: journal events
@@ -78,6 +89,14 @@ groups:
       pressure_error_rms: {type: float64}
       pressure_error_max: {type: float64}
       servo_work: {type: float64}
+  /lammps:
+    required: false
+    attributes:
+      lammps_version: {type: string}
+      ranks: {type: int64}
+      command: {type: string}
+      input_script: {type: string}
+      wall_seconds: {type: float64}
   /tracks:
     required: false
     attributes:
@@ -104,18 +123,18 @@ datasets:
   /series/deviator_stress: {dtype: float64, shape: [T], unit: Pa}
   /series/void_ratio: {dtype: float64, shape: [T], unit: "1"}
   /series/coordination: {dtype: float64, shape: [T], unit: "1"}
-  /series/coordination_no_rattlers: {dtype: float64, shape: [T], unit: "1"}
+  /series/coordination_no_rattlers: {dtype: float64, shape: [T], unit: "1", nonfinite: true}
   /series/contact_count: {dtype: int64, shape: [T], unit: ""}
   /series/kinetic_energy: {dtype: float64, shape: [T, 2], unit: J, description: "translational, rotational"}
-  /series/elastic_energy: {dtype: float64, shape: [T], unit: J}
+  /series/elastic_energy: {dtype: float64, shape: [T], unit: J, nonfinite: true}
   /series/boundary_work: {dtype: float64, shape: [T], unit: J, description: "cumulative"}
-  /series/friction_work: {dtype: float64, shape: [T], unit: J, description: "cumulative"}
+  /series/friction_work: {dtype: float64, shape: [T], unit: J, description: "cumulative", nonfinite: true}
   /series/damping_work: {dtype: float64, shape: [T], unit: J, description: "cumulative: viscous contact, local and body damping"}
-  /series/rescale_work: {dtype: float64, shape: [T], unit: J, description: "cumulative: energy the model's own history update removed from the tangential springs (hertz_mindlin's k_t change with the contact radius; 0 for jager)"}
-  /series/energy_balance_error: {dtype: float64, shape: [T], unit: J}
-  /series/unbalanced_force_ratio: {dtype: float64, shape: [T], unit: "1"}
+  /series/rescale_work: {dtype: float64, shape: [T], unit: J, description: "cumulative: energy the model's own history update removed from the tangential springs (hertz_mindlin's k_t change with the contact radius; 0 for jager)", nonfinite: true}
+  /series/energy_balance_error: {dtype: float64, shape: [T], unit: J, nonfinite: true}
+  /series/unbalanced_force_ratio: {dtype: float64, shape: [T], unit: "1", nonfinite: true}
   /series/inertial_number: {dtype: float64, shape: [T], unit: "1", description: "the paper's I = |L11 - L33| sqrt(m / (p d)), d = D50 by mass, m the mass of a sphere of diameter d (dem::inertial_number)"}
-  /series/sliding_fraction: {dtype: float64, shape: [T], unit: "1"}
+  /series/sliding_fraction: {dtype: float64, shape: [T], unit: "1", nonfinite: true}
   /series/servo_work: {dtype: float64, shape: [T], unit: J, description: "cumulative work of the lateral servo's pressure error on the volume change, -sum (p - p_target) dV (dem::TriaxialServo): energy the servo fed into the packing beyond what the target pressure does; 0 in fixed mode"}
   /journal/step: {dtype: int64, shape: [E], unit: ""}
   /journal/strain: {dtype: float64, shape: [E], unit: "1", description: "eps11 at the event"}
