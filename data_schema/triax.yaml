@@ -42,8 +42,9 @@ description: >
   rms and max of the relative p error over every step and its cumulative pressure-error
   work (/series/servo_work at the end).
   A LAMMPS-made file (gt-lammps; docs/lammps.md) has the same layout and an extra group
-  /lammps (the LAMMPS version line, MPI ranks, the command, the whole input script, and
-  `differences`: one sentence per way the file differs from gt-triax's). What it lacks:
+  /lammps (attributes: the LAMMPS version line, MPI ranks, the command, the whole input
+  script; string dataset `differences`: one sentence per way the file differs from gt-triax's,
+  which gt-report prints). What it lacks:
   no strong/weak crossings (kinds 2, 3: fix pair/tracker records creation and break only;
   /journal attribute strong_check_interval is 0), journal normal_force and
   mean_normal_force 0, no /tracks, tangential forces, tangential displacements, sliding

@@ -2,6 +2,7 @@
 // own ERROR line, and reading its text outputs (custom and local dumps, the thermo block of
 // its log). Kept apart from main.cpp so the file formats live in one place.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>

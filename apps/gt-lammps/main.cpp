@@ -504,8 +504,11 @@ int main(int argc, char** argv) {
          << "fix stress all ave/time 1 1 1 c_stress[1] c_stress[2] c_stress[3] c_stress[4] c_stress[5] c_stress[6]\n"
          << "variable p equal (f_stress[1]+f_stress[2]+f_stress[3])/3\n"
          << "variable axial_rate equal " << num(-rate) << "\n"
-         << "variable lateral_rate equal " << num(0.5 * rate) << "+max(" << num(-bound) << ",min(" << num(bound)
-         << ",(v_p-" << num(target) << ")/" << num(modulus * tau) << "))\n"
+         << "# the feedback, clamped to +-max_lateral_rate (LAMMPS has no scalar min/max: 0/1 factors)\n"
+         << "variable feedback equal (v_p-" << num(target) << ")/" << num(modulus * tau) << "\n"
+         << "variable lateral_rate equal " << num(0.5 * rate) << "+v_feedback*(abs(v_feedback)<=" << num(bound)
+         << ")+" << num(bound) << "*(v_feedback>" << num(bound) << ")-" << num(bound) << "*(v_feedback<" << num(-bound)
+         << ")\n"
          << "variable lateral_rate_atom atom v_lateral_rate\n"
          << "variable power equal -vol*(v_axial_rate*f_stress[1]+v_lateral_rate*(f_stress[2]+f_stress[3]))\n"
          << "variable servo_power equal -(v_p-" << num(target) << ")*vol*(v_axial_rate+2*v_lateral_rate)\n"
@@ -528,9 +531,10 @@ int main(int argc, char** argv) {
          << "dump_modify atoms every v_next sort id format float %.17g\n"
          << "dump pairs all local 1 pairs.dump c_pairs[1] c_pairs[2]\n"
          << "dump_modify pairs every v_next\n";
+      in << "compute omega all property/atom omegax omegay omegaz\n";
       for (std::size_t k = 0; k < due.size(); ++k) {
         if (due[k].window <= 0) continue;
-        in << "fix rot" << k << " all ave/atom 1 " << due[k].window << ' ' << due[k].step << " omegax omegay omegaz\n"
+        in << "fix rot" << k << " all ave/atom 1 " << due[k].window << ' ' << due[k].step << " c_omega[1] c_omega[2] c_omega[3]\n"
            << "dump rot" << k << " all custom " << due[k].step << " rot" << k << ".dump id f_rot" << k << "[1] f_rot"
            << k << "[2] f_rot" << k << "[3]\n"
            << "dump_modify rot" << k << " format float %.17g\n";
@@ -546,7 +550,7 @@ int main(int argc, char** argv) {
          << "undump atoms\nundump pairs\n";
       for (std::size_t k = 0; k < due.size(); ++k)
         if (due[k].window > 0) in << "undump rot" << k << "\nunfix rot" << k << "\n";
-      in << "unfix deform\nunfix affine\nunfix work\nthermo_style custom step\n"
+      in << "unfix deform\nunfix affine\nunfix work\nunfix stress\nthermo_style custom step\n"
          << "change_box all x scale " << num(flush_scale) << " y scale " << num(flush_scale) << " z scale "
          << num(flush_scale) << " remap\n"
          << "velocity all set 0 0 0\n"
@@ -631,6 +635,20 @@ int main(int argc, char** argv) {
       error_max = std::max(error_max, std::abs(error));
       rows.push_back(row);
     }
+    // Step 0 is the input state: LAMMPS's setup evaluates it in its box one step ahead (our H_1),
+    // so the row is our own evaluation of the same positions in H_0.
+    if (!rows.empty() && rows.front().step == 0) {
+      Row& r0 = rows.front();
+      const int index[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+      for (int k = 0; k < 6; ++k) r0.stress[static_cast<std::size_t>(k)] = stress0(index[k][0], index[k][1]);
+      r0.p = stress0.trace() / 3.0;
+      r0.q = stress0(0, 0) - 0.5 * (stress0(1, 1) + stress0(2, 2));
+      r0.contacts = static_cast<std::int64_t>(initial_contacts.size());
+      r0.z = 2.0 * static_cast<double>(initial_contacts.size()) / static_cast<double>(initial.particles.size());
+      r0.strain = geom::Vec3::Zero();
+      r0.e = initial.cell.volume() / solid_volume - 1.0;
+      r0.inertial = dem::inertial_number(std::abs(-rate - first_lateral), r0.p, d50, initial.density);
+    }
     if (rows.empty() || rows.back().step != steps)
       throw io_failure(log_file.string() + ": the thermo output does not reach step " + std::to_string(steps));
 
@@ -688,13 +706,17 @@ int main(int argc, char** argv) {
     };
     std::vector<Event> events;
     std::size_t censored = 0;
+    // Frames after the main run's last one are the flush: those contacts were still touching.
+    bool last_seen = false;
     for (const auto& f : lammps::read_dump(work / "tracker.dump")) {
+      const bool flush = f.step > steps || (f.step == steps && last_seen);
+      if (f.step == steps) last_seen = true;
       for (const auto& r : f.rows) {
         std::int64_t a = std::llround(r[0]) - 1, b = std::llround(r[1]) - 1;
         if (a > b) std::swap(a, b);
         const std::int64_t created = std::llround(r[2] / dt), broken = std::llround(r[3] / dt);
         if (created > 0 || initial_pairs.count({a, b}) == 0) events.push_back({created, 0, a, b});
-        if (broken <= steps) events.push_back({broken, 1, a, b});
+        if (!flush) events.push_back({broken, 1, a, b});
         else ++censored;
       }
     }
@@ -826,7 +848,7 @@ int main(int argc, char** argv) {
         g.set_attribute("command", fmt::format("{}", fmt::join(command, " ")));
         g.set_attribute("input_script", read_text(work / "in.gt-lammps"));
         g.set_attribute("wall_seconds", lammps_seconds);
-        g.set_attribute("differences", k_differences);
+        g.write_strings("differences", k_differences, "");
       }
       io::write_provenance(root, context.provenance, wall);
       file.close();

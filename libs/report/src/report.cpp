@@ -147,6 +147,7 @@ class Builder {
     // figures, the scene beside the paper's); what went in (inputs, provenance, every
     // parameter, the paper's values typed in) last, in collapsed sections.
     quasi_static_section();
+    engine_section();
     stress_strain_section();
     table1_section();
     tracks_section();
@@ -220,6 +221,20 @@ class Builder {
   }
 
   // ---- sections -------------------------------------------------------------------------------
+
+  // A loading run by LAMMPS (gt-lammps, /lammps in the triax file): which LAMMPS, how, and
+  // what such a file lacks or holds differently, as the file states it.
+  void engine_section() {
+    const InputFile* triax = get("triax");
+    if (triax == nullptr || !triax->root().has("lammps")) return;
+    const io::Group g = triax->root().open_group("lammps");
+    Section& s = section("engine", "Loading run by LAMMPS (gt-lammps)");
+    s.blocks.emplace_back(Paragraph{"The loading was run by " + g.string_attribute("lammps_version") + " on " +
+                                    std::to_string(g.integer_attribute("ranks")) + " MPI rank(s): " +
+                                    g.string_attribute("command") +
+                                    ". What this file lacks or holds differently from gt-triax's (docs/lammps.md):"});
+    for (const auto& line : triax->root().read_strings("lammps/differences")) s.blocks.emplace_back(Paragraph{"– " + line});
+  }
 
   void inputs_section() {
     Section& s = section("inputs", "Inputs and provenance");
