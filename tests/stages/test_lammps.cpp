@@ -8,7 +8,7 @@
 //     velocity conventions): p, q and Z at every series row of the first 2000 steps agree to
 //     1e-6 relative (q relative to p, as q starts near 0); measured: 3e-7 (p), 8e-7 (q/p), Z equal.
 //   * friction 0.6 (adds mindlin_rescale/force against our hertz_mindlin): they do NOT agree to
-//     1e-6; measured over 2000 steps: p to 1.2e-3, q to 3.5e-3 p, Z to 1.8e-2 (docs/lammps.md
+//     1e-6; measured over 2000 steps: p to 1.2e-3, q to 3.9e-3 p, Z to 1.8e-2 (docs/lammps.md
 //     gives the known causes). Tolerances here: p 3e-3, q 1e-2 p, Z 4e-2 over the first 2000
 //     steps, and 1e-5 on p at step 100 (before the trajectories part).
 // - The LAMMPS-made file validates, its journal balances (initial + created - broken = final),
