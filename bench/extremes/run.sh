@@ -57,7 +57,7 @@ stage() {
   timeout "$limit" "$@" > "$log" 2>&1
   local code=$?
   local last
-  last=$(grep -v '^  ' "$log" | grep -v 'timing over' | tail -1 | sed 's/^[0-9T:.-]* //; s/|/\//g' | cut -c1-220)
+  last=$(grep -v 'info:   ' "$log" | grep -v 'timing over' | tail -1 | sed 's/^[0-9T:.-]* //; s/|/\//g' | cut -c1-220)
   echo "$code|$((SECONDS - t0))|$last"
 }
 
