@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
           params.real("local_damping") == 0)
         throw bad_input("key 'friction' = 0 with keys 'normal_damping_ratio', 'body_damping_ratio' and 'local_damping' "
                         "all 0: nothing dissipates energy, so the packing can never come to rest at target_pressure "
-                        "(give one of them a value, e.g. normal_damping_ratio=0.03)");
+                        "(give one of them a value)");
     }
     dem::IsotropicServo servo({target, params.real("relaxation_time"), params.real("max_strain_rate")});
     if (mode == "servo") {
