@@ -59,33 +59,6 @@ void read_servo_state(const io::Group& records, dem::TriaxialServo& servo) {
   servo.set_state(s);
 }
 
-// The paper's four quasi-static bounds over the whole loading, from the /series just written
-// (the same function gt-report uses), and what the servo did; returns the measures.
-report::QuasiStatic write_quasi_static(const io::Group& root, const Params& params, const dem::TriaxialServo& servo) {
-  const report::QuasiStatic q = report::quasi_static(report::read_series(root), params.real("strain_window"));
-  const double bounds[] = {params.real("bound_inertial_number"), params.real("bound_kinetic_over_elastic"),
-                           params.real("bound_kinetic_over_friction_work"), params.real("bound_unbalanced_force_ratio")};
-  const double measures[] = {q.inertial_number.value, q.kinetic_over_elastic.value, q.kinetic_over_friction_window.value,
-                             q.unbalanced_mean};
-  bool passed = true;
-  for (int k = 0; k < 4; ++k) passed = passed && measures[k] < bounds[k];  // NaN fails
-  const io::Group g = root.create_group("quasi_static");
-  g.set_attribute("max_inertial_number", measures[0]);
-  g.set_attribute("max_kinetic_over_elastic", measures[1]);
-  g.set_attribute("max_kinetic_over_friction_work", measures[2]);
-  g.set_attribute("mean_unbalanced_force_ratio", measures[3]);
-  g.set_attribute("bound_inertial_number", bounds[0]);
-  g.set_attribute("bound_kinetic_over_elastic", bounds[1]);
-  g.set_attribute("bound_kinetic_over_friction_work", bounds[2]);
-  g.set_attribute("bound_unbalanced_force_ratio", bounds[3]);
-  g.set_attribute("strain_window", params.real("strain_window"));
-  g.set_attribute("passed", std::int64_t{passed ? 1 : 0});
-  g.set_attribute("pressure_error_rms", servo.error_rms());
-  g.set_attribute("pressure_error_max", servo.state().error_max);
-  g.set_attribute("servo_work", servo.state().error_work);
-  return q;
-}
-
 void log_quasi_static(const report::QuasiStatic& q, const Params& params, const dem::TriaxialServo& servo) {
   auto line = [](const char* what, double value, double bound) {
     spdlog::info("  {:<48} {:10.3e}  bound {:9.3e}  {}", what, value, bound, value < bound ? "pass" : "FAIL");
@@ -316,7 +289,8 @@ int main(int argc, char** argv) {
       journal.write(root);
       snapshots.write(root);
       tracks.write(root);
-      quasi_static = write_quasi_static(root, params, servo);
+      quasi_static = report::write_quasi_static(root, params, servo.error_rms(), servo.state().error_max,
+                                                 servo.state().error_work);
       io::write_provenance(root, context.provenance, wall);
       file.close();
     }

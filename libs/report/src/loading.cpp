@@ -125,4 +125,30 @@ PeakFriction peak_friction(const LoadingSeries& s) {
   return peak;
 }
 
+QuasiStatic write_quasi_static(const io::Group& root, const Params& params, double pressure_error_rms,
+                               double pressure_error_max, double servo_work) {
+  const QuasiStatic q = quasi_static(read_series(root), params.real("strain_window"));
+  const double bounds[] = {params.real("bound_inertial_number"), params.real("bound_kinetic_over_elastic"),
+                           params.real("bound_kinetic_over_friction_work"), params.real("bound_unbalanced_force_ratio")};
+  const double measures[] = {q.inertial_number.value, q.kinetic_over_elastic.value, q.kinetic_over_friction_window.value,
+                             q.unbalanced_mean};
+  bool passed = true;
+  for (int k = 0; k < 4; ++k) passed = passed && measures[k] < bounds[k];  // NaN fails
+  const io::Group g = root.create_group("quasi_static");
+  g.set_attribute("max_inertial_number", measures[0]);
+  g.set_attribute("max_kinetic_over_elastic", measures[1]);
+  g.set_attribute("max_kinetic_over_friction_work", measures[2]);
+  g.set_attribute("mean_unbalanced_force_ratio", measures[3]);
+  g.set_attribute("bound_inertial_number", bounds[0]);
+  g.set_attribute("bound_kinetic_over_elastic", bounds[1]);
+  g.set_attribute("bound_kinetic_over_friction_work", bounds[2]);
+  g.set_attribute("bound_unbalanced_force_ratio", bounds[3]);
+  g.set_attribute("strain_window", params.real("strain_window"));
+  g.set_attribute("passed", std::int64_t{passed ? 1 : 0});
+  g.set_attribute("pressure_error_rms", pressure_error_rms);
+  g.set_attribute("pressure_error_max", pressure_error_max);
+  g.set_attribute("servo_work", servo_work);
+  return q;
+}
+
 }  // namespace graintrace::report

@@ -23,6 +23,7 @@
 #include <limits>
 #include <vector>
 
+#include "graintrace/core/params.hpp"
 #include "graintrace/io/h5.hpp"
 
 namespace graintrace::report {
@@ -75,6 +76,14 @@ struct QuasiStatic {
 
 /// Computes them (definitions above).
 [[nodiscard]] QuasiStatic quasi_static(const LoadingSeries& series, double window = 0.01);
+
+/// Writes a loading stage's /quasi_static group (data_schema/triax.yaml): the four measures of
+/// `quasi_static` over the /series already in `root`, each beside its bound (the stage's keys
+/// bound_inertial_number, bound_kinetic_over_elastic, bound_kinetic_over_friction_work,
+/// bound_unbalanced_force_ratio, over key strain_window), passed (NaN fails), and what the
+/// lateral servo did. Returns the measures.
+QuasiStatic write_quasi_static(const io::Group& root, const Params& params, double pressure_error_rms,
+                               double pressure_error_max, double servo_work);
 
 /// phi of one stress (degrees); NaN when sigma1 + sigma3 <= 0.
 [[nodiscard]] double friction_angle_deg(const std::array<double, 6>& stress);
