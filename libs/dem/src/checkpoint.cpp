@@ -227,9 +227,10 @@ struct CheckpointAccess {
     io.vec3s("contacts/torque_second", c.torque_second, pairs);
     io.reals("contacts/normal_force", c.normal_force, pairs);
     const std::size_t index_rows = io.writing() ? c.first_begin.size() : io.length("contacts/first_begin");
-    if (index_rows != 0 && index_rows != n + 1) {
+    const std::size_t rows = sim.contact_rows();  // bodies, or member spheres in a cluster scene
+    if (index_rows != 0 && index_rows != rows + 1) {
       throw bad_input("kernel image: entry 'contacts/first_begin' has " + std::to_string(index_rows) +
-                      " values, expected 0 or " + std::to_string(n + 1));
+                      " values, expected 0 or " + std::to_string(rows + 1));
     }
     io.integers("contacts/first_begin", c.first_begin, index_rows);
     io.integers("contacts/second_begin", c.second_begin, index_rows);
@@ -259,9 +260,9 @@ struct CheckpointAccess {
     io.integer("simulation/rebuilds_since_reorder", sim.rebuilds_since_reorder_);
     const std::size_t build_rows =
         io.writing() ? sim.build_position_.size() : io.length("simulation/build_position", 3);
-    if (build_rows != 0 && build_rows != n) {
+    if (build_rows != 0 && build_rows != rows) {
       throw bad_input("kernel image: entry 'simulation/build_position' has " + std::to_string(build_rows) +
-                      " rows, expected 0 or " + std::to_string(n));
+                      " rows, expected 0 or " + std::to_string(rows));
     }
     io.vec3s("simulation/build_position", sim.build_position_, build_rows);
     io.mat3("simulation/build_inverse_lattice", sim.build_inverse_lattice_);

@@ -2,6 +2,7 @@
 #include <graintrace/contact/registry.hpp>
 #include <graintrace/core/median.hpp>
 #include <graintrace/dem/diagnostics.hpp>
+#include <graintrace/dem/rigid_body.hpp>
 #include <graintrace/geom/shape.hpp>
 
 #include <algorithm>
@@ -12,10 +13,11 @@
 namespace graintrace::dem {
 
 namespace {
-Vec3 branch_of(const System& s, std::size_t pr) {
+/// Body-centre branch of pair pr (clusters: between the members' bodies).
+Vec3 branch_of(const System& s, const MemberLayout& m, std::size_t pr) {
   const ContactStore& c = s.contacts;
-  const auto i = static_cast<std::size_t>(c.first[pr]);
-  const auto j = static_cast<std::size_t>(c.second[pr]);
+  const auto i = static_cast<std::size_t>(m.body[static_cast<std::size_t>(c.first[pr])]);
+  const auto j = static_cast<std::size_t>(m.body[static_cast<std::size_t>(c.second[pr])]);
   return s.particles.position[j] + s.cell.image_offset(image_shift(c.image[pr])) - s.particles.position[i];
 }
 }  // namespace
@@ -27,10 +29,11 @@ contact::ElasticEnergy elastic_energy(const System& system) {
     contact::ElasticEnergy total;
     typename Model::template History<double> h;
     const ContactStore& c = system.contacts;
+    const MemberLayout members = member_layout(system);
     for (std::size_t pr = 0; pr < c.size(); ++pr) {
       if (!c.touching(pr)) continue;
-      const double ri = system.particles.radius[static_cast<std::size_t>(c.first[pr])];
-      const double rj = system.particles.radius[static_cast<std::size_t>(c.second[pr])];
+      const double ri = members.radius[static_cast<std::size_t>(c.first[pr])];
+      const double rj = members.radius[static_cast<std::size_t>(c.second[pr])];
       std::copy_n(c.history_of(pr), c.history_width(), reinterpret_cast<double*>(&h));
       const contact::ElasticEnergy e = Model::elastic_energy(constants, h, c.overlap[pr], ri * rj / (ri + rj));
       total.normal += e.normal;
@@ -43,8 +46,9 @@ contact::ElasticEnergy elastic_energy(const System& system) {
 Mat3 contact_stress(const System& system) {
   Mat3 sum = Mat3::Zero();
   const ContactStore& c = system.contacts;
+  const MemberLayout members = member_layout(system);
   for (std::size_t pr = 0; pr < c.size(); ++pr) {
-    if (c.touching(pr)) sum += branch_of(system, pr) * c.force[pr].transpose();
+    if (c.touching(pr)) sum += branch_of(system, members, pr) * c.force[pr].transpose();
   }
   return sum / system.cell.volume();
 }
@@ -61,14 +65,15 @@ std::vector<std::uint8_t> find_rattlers(const System& system, int min_contacts) 
   const std::size_t n = system.particles.size();
   std::vector<std::uint8_t> rattler(n, 0);
   std::vector<int> count(n, 0);
+  const MemberLayout members = member_layout(system);
   bool changed = true;
   while (changed) {
     changed = false;
     std::fill(count.begin(), count.end(), 0);
     for (std::size_t pr = 0; pr < c.size(); ++pr) {
       if (!c.touching(pr)) continue;
-      const auto i = static_cast<std::size_t>(c.first[pr]);
-      const auto j = static_cast<std::size_t>(c.second[pr]);
+      const auto i = static_cast<std::size_t>(members.body[static_cast<std::size_t>(c.first[pr])]);
+      const auto j = static_cast<std::size_t>(members.body[static_cast<std::size_t>(c.second[pr])]);
       if (rattler[i] || rattler[j]) continue;
       ++count[i];
       ++count[j];
@@ -109,10 +114,19 @@ Diagnostics compute_diagnostics(const System& system, const DiagnosticsOptions& 
   d.pressure = d.stress.trace() / 3.0;
   d.deviator_stress = d.stress(0, 0) - 0.5 * (d.stress(1, 1) + d.stress(2, 2));
 
+  const bool spheres = system.shapes.spheres_only();
   for (std::size_t b = 0; b < n; ++b) {
-    d.solid_volume += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[b], 3);
+    if (spheres) {
+      d.solid_volume += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[b], 3);
+      d.rotational_kinetic_energy += 0.5 * p.inertia[b] * p.angular_velocity[b].squaredNorm();
+    } else {
+      // The union's volume and principal moments (scaled by the body's own mass).
+      const geom::BodyShape& shape = system.shapes.body(p.species[b]);
+      d.solid_volume += shape.volume * std::pow(p.radius[b], 3);
+      const Vec3 moments = shape.principal_moments * (p.mass[b] / shape.volume * p.radius[b] * p.radius[b]);
+      d.rotational_kinetic_energy += rigid::rotational_energy(p.orientation[b], moments, p.angular_velocity[b]);
+    }
     d.translational_kinetic_energy += 0.5 * p.mass[b] * p.velocity[b].squaredNorm();
-    d.rotational_kinetic_energy += 0.5 * p.inertia[b] * p.angular_velocity[b].squaredNorm();
   }
   d.solid_fraction = d.solid_volume / d.volume;
   d.void_ratio = (d.volume - d.solid_volume) / d.solid_volume;
@@ -130,9 +144,10 @@ Diagnostics compute_diagnostics(const System& system, const DiagnosticsOptions& 
 
   const std::vector<std::uint8_t> rattler = find_rattlers(system, options.rattler_min_contacts);
   std::int64_t kept_contacts = 0;
+  const MemberLayout members = member_layout(system);
   for (std::size_t pr = 0; pr < c.size(); ++pr) {
-    if (c.touching(pr) && !rattler[static_cast<std::size_t>(c.first[pr])] &&
-        !rattler[static_cast<std::size_t>(c.second[pr])]) {
+    if (c.touching(pr) && !rattler[static_cast<std::size_t>(members.body[static_cast<std::size_t>(c.first[pr])])] &&
+        !rattler[static_cast<std::size_t>(members.body[static_cast<std::size_t>(c.second[pr])])]) {
       ++kept_contacts;
     }
   }

@@ -59,9 +59,10 @@ void Simulation::build_neighbours() {
   const std::size_t n = p.size();
 
   // 1. Wrap positions into the cell. Pairs are keyed by rows, so images need no bookkeeping.
+  // (Cluster scenes bin and wrap the bodies; a member pair takes its bodies' image.)
   for (std::size_t b = 0; b < n; ++b) p.position[b] = cell.wrap(p.position[b]).position;
 
-  const double cutoff = 2.0 * max_radius_ + skin_;
+  const double cutoff = 2.0 * (clusters_ ? max_outer_radius_ : max_radius_) + skin_;
   const Vec3 widths = cell.face_widths();
   int bins[3];
   for (int a = 0; a < 3; ++a) {
@@ -109,10 +110,23 @@ void Simulation::build_neighbours() {
     });
     std::vector<std::int32_t> new_row(n);
     for (std::size_t k = 0; k < n; ++k) new_row[static_cast<std::size_t>(order[k])] = static_cast<std::int32_t>(k);
+    const MemberLayout old_members = clusters_ ? members_ : MemberLayout{};
     p.permute(order);
+    // Pair rows: bodies, or (cluster scenes) members, remapped through their bodies' new rows.
+    std::vector<std::int32_t> new_pair_row;
+    if (clusters_) {
+      const MemberLayout moved = member_layout(sys_);
+      new_pair_row.resize(old_members.size());
+      for (std::size_t k = 0; k < old_members.size(); ++k) {
+        const auto body = static_cast<std::size_t>(new_row[static_cast<std::size_t>(old_members.body[k])]);
+        new_pair_row[k] = moved.begin[body] + old_members.index[k];
+      }
+    } else {
+      new_pair_row = new_row;
+    }
     for (std::size_t pr = 0; pr < s.size(); ++pr) {
-      std::int32_t a = new_row[static_cast<std::size_t>(s.first[pr])];
-      std::int32_t b = new_row[static_cast<std::size_t>(s.second[pr])];
+      std::int32_t a = new_pair_row[static_cast<std::size_t>(s.first[pr])];
+      std::int32_t b = new_pair_row[static_cast<std::size_t>(s.second[pr])];
       if (a > b) {
         // Swap roles: vectors defined as "first on second" or "first to second" change sign.
         std::swap(a, b);
@@ -126,6 +140,7 @@ void Simulation::build_neighbours() {
     compute_bins();
     rebuilds_since_reorder_ = 0;
   }
+  if (clusters_) update_member_motion();
 
   // 4. Counting sort of particles into bins.
   std::vector<std::int32_t> bin_start(static_cast<std::size_t>(bin_count) + 1, 0);
@@ -148,7 +163,7 @@ void Simulation::build_neighbours() {
   new_image.reserve(s.size() + n);
   std::vector<Candidate> candidates;
   const Vec3* x = p.position.data();
-  const double* r = p.radius.data();
+  const double* r = clusters_ ? outer_radius_.data() : p.radius.data();
   for (std::size_t i = 0; i < n; ++i) {
     candidates.clear();
     const Vec3& xi = x[i];
@@ -192,10 +207,32 @@ void Simulation::build_neighbours() {
     }
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& a, const Candidate& b) { return a.second < b.second; });
-    for (const Candidate& c : candidates) {
-      new_first.push_back(static_cast<std::int32_t>(i));
-      new_second.push_back(c.second);
-      new_image.push_back(c.image);
+    if (!clusters_) {
+      for (const Candidate& c : candidates) {
+        new_first.push_back(static_cast<std::int32_t>(i));
+        new_second.push_back(c.second);
+        new_image.push_back(c.image);
+      }
+      continue;
+    }
+    // Cluster scenes: member pairs of neighbouring bodies (never two members of one body)
+    // within their radii plus the skin, in (first member, second member) order.
+    for (std::int32_t k = members_.begin[i]; k < members_.begin[i + 1]; ++k) {
+      const Vec3& xk = member_position_[static_cast<std::size_t>(k)];
+      const double rk = members_.radius[static_cast<std::size_t>(k)];
+      for (const Candidate& c : candidates) {
+        const Vec3 offset = cell.image_offset(image_shift(c.image));
+        const auto j = static_cast<std::size_t>(c.second);
+        for (std::int32_t m = members_.begin[j]; m < members_.begin[j + 1]; ++m) {
+          const Vec3 branch = member_position_[static_cast<std::size_t>(m)] + offset - xk;
+          const double reach = rk + members_.radius[static_cast<std::size_t>(m)] + skin_;
+          if (branch.squaredNorm() < reach * reach) {
+            new_first.push_back(k);
+            new_second.push_back(m);
+            new_image.push_back(c.image);
+          }
+        }
+      }
     }
   }
 
@@ -222,14 +259,15 @@ void Simulation::build_neighbours() {
     }
   }
 
-  // 7. Per-body index for the gather.
-  next.first_begin.assign(n + 1, 0);
-  next.second_begin.assign(n + 1, 0);
+  // 7. Per-body (cluster scenes: per-member) index for the gather.
+  const std::size_t rows = contact_rows();
+  next.first_begin.assign(rows + 1, 0);
+  next.second_begin.assign(rows + 1, 0);
   for (std::size_t k = 0; k < next.size(); ++k) {
     ++next.first_begin[static_cast<std::size_t>(next.first[k]) + 1];
     ++next.second_begin[static_cast<std::size_t>(next.second[k]) + 1];
   }
-  for (std::size_t b = 0; b < n; ++b) {
+  for (std::size_t b = 0; b < rows; ++b) {
     next.first_begin[b + 1] += next.first_begin[b];
     next.second_begin[b + 1] += next.second_begin[b];
   }
@@ -244,7 +282,7 @@ void Simulation::build_neighbours() {
   s = std::move(next);
 
   // 8. Reference state for the rebuild criterion.
-  build_position_ = p.position;
+  build_position_ = clusters_ ? member_position_ : p.position;
   build_inverse_lattice_ = cell.inverse_lattice();
   max_drift2_ = 0.0;
   ++rebuild_count_;

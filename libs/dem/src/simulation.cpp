@@ -5,6 +5,7 @@
 #include <graintrace/contact/registry.hpp>
 #include <graintrace/core/error.hpp>
 #include <graintrace/dem/diagnostics.hpp>
+#include <graintrace/dem/rigid_body.hpp>
 #include <graintrace/dem/simulation.hpp>
 #include <graintrace/geom/vec3_ops.hpp>
 #include "simulation_detail.hpp"
@@ -15,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -31,9 +33,7 @@ Simulation::Simulation(System& system, SimulationOptions options) : sys_(system)
     }
     sys_.contacts.set_history_layout(model.history);
   }
-  if (!sys_.shapes.spheres_only()) {
-    throw bad_input("simulation: the shape table holds non-sphere shapes; the kernel simulates spheres only so far");
-  }
+  clusters_ = !sys_.shapes.spheres_only();
   const Particles& p = sys_.particles;
   const std::size_t n = p.size();
   if (n == 0) throw bad_input("simulation: the system has no particles");
@@ -43,6 +43,10 @@ Simulation::Simulation(System& system, SimulationOptions options) : sys_(system)
     throw bad_input("simulation: particle arrays have different lengths (id has " + std::to_string(n) + ")");
   }
   for (std::size_t b = 0; b < n; ++b) {
+    if (p.species[b] < 0 || p.species[b] >= sys_.shapes.size()) {
+      throw bad_input("simulation: particle id " + std::to_string(p.id[b]) + " refers to shape " +
+                      std::to_string(p.species[b]) + ", the shape table holds " + std::to_string(sys_.shapes.size()));
+    }
     if (!(p.radius[b] > 0.0) || !(p.mass[b] > 0.0) || !(p.inertia[b] > 0.0)) {
       throw bad_input("simulation: particle id " + std::to_string(p.id[b]) +
                       " has a non-positive radius, mass or inertia");
@@ -85,6 +89,59 @@ void Simulation::update_caches() {
     min_radius_ = std::min(min_radius_, p.radius[b]);
     min_mass_ = std::min(min_mass_, p.mass[b]);
   }
+  if (!clusters_) return;
+  // Cluster scenes: the member spheres. The time step follows from the smallest member and the
+  // smallest effective mass a contact can see, 1 / (1/m + a^2 / I_min) with a the body's outer
+  // radius (the lever arm of a contact at its far surface), which is below m for clusters.
+  members_ = member_layout(sys_);
+  member_body_id_.resize(members_.size());
+  for (std::size_t k = 0; k < members_.size(); ++k) member_body_id_[k] = p.id[static_cast<std::size_t>(members_.body[k])];
+  principal_moments_.resize(n);
+  isotropic_.resize(n);
+  outer_radius_.resize(n);
+  max_outer_radius_ = 0.0;
+  max_radius_ = 0.0;
+  min_radius_ = std::numeric_limits<double>::infinity();
+  min_mass_ = std::numeric_limits<double>::infinity();
+  for (std::size_t b = 0; b < n; ++b) {
+    const geom::BodyShape& shape = sys_.shapes.body(p.species[b]);
+    const double size = p.radius[b];
+    const double unit_mass = shape.volume;
+    // Principal moments scaled by this body's own mass (mass / (V r^3) is its density).
+    principal_moments_[b] = shape.principal_moments * (p.mass[b] / unit_mass * size * size);
+    isotropic_[b] = principal_moments_[b][0] == principal_moments_[b][2];
+    if (isotropic_[b]) inverse_inertia_[b] = 1.0 / principal_moments_[b][0];
+    outer_radius_[b] = shape.outer_radius * size;
+    max_outer_radius_ = std::max(max_outer_radius_, outer_radius_[b]);
+    const double lever = outer_radius_[b];
+    min_mass_ = std::min(min_mass_, 1.0 / (1.0 / p.mass[b] + lever * lever / principal_moments_[b].minCoeff()));
+  }
+  for (double r : members_.radius) {
+    max_radius_ = std::max(max_radius_, r);
+    min_radius_ = std::min(min_radius_, r);
+  }
+  update_member_motion();
+}
+
+void Simulation::update_member_motion() {
+  const Particles& p = sys_.particles;
+  const std::size_t m = members_.size();
+  member_arm_.resize(m);
+  member_position_.resize(m);
+  member_velocity_.resize(m);
+  member_spin_.resize(m);
+  const Mat3 l = sys_.cell.velocity_gradient();
+  for (std::size_t b = 0; b < p.size(); ++b) {
+    const Mat3 rotation = p.orientation[b].toRotationMatrix();
+    for (auto k = static_cast<std::size_t>(members_.begin[b]); k < static_cast<std::size_t>(members_.begin[b + 1]); ++k) {
+      using namespace geom;
+      const Vec3 arm = mul3(rotation, members_.offset[k]);
+      member_arm_[k] = arm;
+      member_position_[k] = add3(p.position[b], arm);
+      member_velocity_[k] = sub3(add3(p.velocity[b], cross3(p.angular_velocity[b], arm)), mul3(l, arm));
+      member_spin_[k] = p.angular_velocity[b];
+    }
+  }
 }
 
 void Simulation::refresh_derived() {
@@ -97,10 +154,20 @@ void Simulation::update_pair_constants() {
   const Particles& p = sys_.particles;
   pair_constants_.resize(s.size());
   for (std::size_t pr = 0; pr < s.size(); ++pr) {
-    const auto i = static_cast<std::size_t>(s.first[pr]);
-    const auto j = static_cast<std::size_t>(s.second[pr]);
-    const double ri = p.radius[i];
-    const double rj = p.radius[j];
+    auto i = static_cast<std::size_t>(s.first[pr]);
+    auto j = static_cast<std::size_t>(s.second[pr]);
+    double ri = 0.0;
+    double rj = 0.0;
+    if (clusters_) {
+      // Member radii; the bodies' masses.
+      ri = members_.radius[i];
+      rj = members_.radius[j];
+      i = static_cast<std::size_t>(members_.body[i]);
+      j = static_cast<std::size_t>(members_.body[j]);
+    } else {
+      ri = p.radius[i];
+      rj = p.radius[j];
+    }
     pair_constants_[pr] = {ri * rj / (ri + rj), p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]),
                            1.0 / std::min(ri, rj)};
   }
@@ -219,6 +286,7 @@ void Simulation::run(std::int64_t count) {
 }
 
 void Simulation::kick_drift(double dt) {
+  if (clusters_) return kick_drift_clusters(dt);
   Particles& p = sys_.particles;
   const std::size_t n = p.size();
   const double half = 0.5 * dt;
@@ -379,11 +447,14 @@ void Simulation::force_loop(double increment_dt) {
   double* normal_force = s.normal_force.data();
   double* normal_stiffness = s.normal_stiffness.data();
   std::uint8_t* flags = s.flags.data();
-  const Vec3* x = p.position.data();
-  const Vec3* v = p.velocity.data();
-  const Vec3* w = p.angular_velocity.data();
-  const double* radius = p.radius.data();
-  const std::int64_t* ids = p.id.data();
+  // Sphere scenes: the bodies. Cluster scenes: their member spheres (same kernel, same model).
+  const Vec3* x = clusters_ ? member_position_.data() : p.position.data();
+  const Vec3* v = clusters_ ? member_velocity_.data() : p.velocity.data();
+  const Vec3* w = clusters_ ? member_spin_.data() : p.angular_velocity.data();
+  const double* radius = clusters_ ? members_.radius.data() : p.radius.data();
+  const std::int64_t* ids = clusters_ ? member_body_id_.data() : p.id.data();
+  const std::int32_t* subs = clusters_ ? members_.index.data() : nullptr;
+  (void)subs;
   const detail::PairConstants* pair_constants = pair_constants_.data();
   const bool affine = !l.isZero(0.0);
 
@@ -395,7 +466,13 @@ void Simulation::force_loop(double increment_dt) {
     const std::size_t begin = c * detail::k_pair_chunk;
     const std::size_t end = std::min(np, (c + 1) * detail::k_pair_chunk);
     if constexpr (Events) acc.tagged_events.clear();
-    auto tag = [&](std::size_t pr, const ContactEvent& e) { acc.tagged_events.emplace_back(pr, e); };
+    auto tag = [&](std::size_t pr, ContactEvent e) {
+      if (subs != nullptr) {
+        e.first_sub = subs[first[pr]];
+        e.second_sub = subs[second[pr]];
+      }
+      acc.tagged_events.emplace_back(pr, e);
+    };
     (void)tag;
 
     // Pass 1: distance test; touching pairs go to a compact list with their branch vectors.
@@ -610,6 +687,7 @@ void Simulation::force_loop(double increment_dt) {
 }
 
 void Simulation::gather_kick(double half_dt) {
+  if (clusters_) return gather_kick_clusters(half_dt);
   Particles& p = sys_.particles;
   const ContactStore& s = sys_.contacts;
   const std::size_t n = p.size();
@@ -715,6 +793,192 @@ void Simulation::gather_kick(double half_dt) {
   step_body_damping_work_ += body_work;
 }
 
+// ---- cluster scenes -------------------------------------------------------------------------
+// Rigid bodies made of member spheres: velocity Verlet on the momentum and on the world-frame
+// angular momentum, the orientation advanced by rigid::rotate_at_constant_spin (isotropic
+// inertia: exact) or rigid::free_rotation (the symmetric splitting for distinct moments); then
+// every member's arm, position and velocity. Members are listed per body, so a body's work is
+// one contiguous range and the chunks give the same bits for any thread count.
+
+void Simulation::kick_drift_clusters(double dt) {
+  Particles& p = sys_.particles;
+  const std::size_t n = p.size();
+  const double half = 0.5 * dt;
+  const Mat3 l = sys_.cell.velocity_gradient();
+  sys_.cell.advance(dt);
+  const Mat3 deformation = sys_.cell.lattice() * build_inverse_lattice_;
+  const double alpha = options_.local_damping;
+  const bool body_damping = body_damping_ratio_ > 0.0;
+  body_damping_rate_.resize(n, 0.0);
+  const double* rate = body_damping_rate_.data();
+  const std::size_t chunks = (n + detail::k_body_chunk - 1) / detail::k_body_chunk;
+  body_chunks_.resize(chunks);
+  const bool affine = !l.isZero(0.0);
+
+#pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    using namespace geom;
+    detail::BodyChunk& acc = body_chunks_[c];
+    acc.local_work = 0.0;
+    acc.body_work = 0.0;
+    acc.max_drift2 = 0.0;
+    const std::size_t end = std::min(n, (c + 1) * detail::k_body_chunk);
+    for (std::size_t b = c * detail::k_body_chunk; b < end; ++b) {
+      Vec3 fb = p.force[b];
+      Vec3 tb = p.torque[b];
+      if (alpha > 0.0) {
+        acc.local_work += detail::local_damping(fb, p.velocity[b], alpha, half);
+        acc.local_work += detail::local_damping(tb, p.angular_velocity[b], alpha, half);
+      }
+      if (body_damping) acc.body_work += detail::body_damping(fb, p.velocity[b], p.mass[b] * rate[b], half);
+      const Vec3 vb = axpy3(p.velocity[b], half * inverse_mass_[b], fb);
+      p.velocity[b] = vb;
+      Quat& q = p.orientation[b];
+      if (isotropic_[b]) {
+        const Vec3 wb = axpy3(p.angular_velocity[b], half * inverse_inertia_[b], tb);
+        p.angular_velocity[b] = wb;
+        rigid::rotate_at_constant_spin(q, wb, dt);
+      } else {
+        const Vec3& moments = principal_moments_[b];
+        const Vec3 momentum = axpy3(rigid::angular_momentum(q, moments, p.angular_velocity[b]), half, tb);
+        rigid::free_rotation(q, momentum, moments, dt);
+        p.angular_velocity[b] = rigid::angular_velocity(q, moments, momentum);
+      }
+      const Vec3 xb = axpy3(p.position[b], dt, affine ? add3(vb, mul3(l, p.position[b])) : vb);
+      p.position[b] = xb;
+      const Vec3 wb = p.angular_velocity[b];
+      const Mat3 rotation = q.toRotationMatrix();
+      const Mat3& lnew = sys_.cell.velocity_gradient();
+      for (auto k = static_cast<std::size_t>(members_.begin[b]); k < static_cast<std::size_t>(members_.begin[b + 1]);
+           ++k) {
+        const Vec3 arm = mul3(rotation, members_.offset[k]);
+        const Vec3 xk = add3(xb, arm);
+        member_arm_[k] = arm;
+        member_position_[k] = xk;
+        member_velocity_[k] = sub3(add3(vb, cross3(wb, arm)), mul3(lnew, arm));
+        member_spin_[k] = wb;
+        acc.max_drift2 = std::max(acc.max_drift2, norm2(sub3(xk, mul3(deformation, build_position_[k]))));
+      }
+    }
+  }
+  double work = 0.0;
+  double body_work = 0.0;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    work += body_chunks_[c].local_work;
+    body_work += body_chunks_[c].body_work;
+    max_drift2_ = std::max(max_drift2_, body_chunks_[c].max_drift2);
+  }
+  step_local_damping_work_ = work;
+  step_body_damping_work_ = body_work;
+}
+
+void Simulation::gather_kick_clusters(double half_dt) {
+  Particles& p = sys_.particles;
+  const ContactStore& s = sys_.contacts;
+  const std::size_t n = p.size();
+  const std::size_t chunks = (n + detail::k_body_chunk - 1) / detail::k_body_chunk;
+  body_chunks_.resize(chunks);
+  const double alpha = options_.local_damping;
+  const std::int32_t* first_begin = s.first_begin.data();
+  const std::int32_t* second_begin = s.second_begin.data();
+  const std::int32_t* second_pairs = s.second_pairs.data();
+  const Vec3* force = s.force.data();
+  const Vec3* torque_first = s.torque_first.data();
+  const Vec3* torque_second = s.torque_second.data();
+  const double* kn = s.normal_stiffness.data();
+  const bool body_damping = body_damping_ratio_ > 0.0;
+  body_damping_rate_.resize(n, 0.0);
+  double* rate = body_damping_rate_.data();
+  const double two_beta = 2.0 * body_damping_ratio_;
+
+#pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    using namespace geom;
+    detail::BodyChunk& acc = body_chunks_[c];
+    double ks[6] = {0, 0, 0, 0, 0, 0};
+    double kinetic = 0.0;
+    double local_work = 0.0;
+    double body_work = 0.0;
+    Mat3 correction = Mat3::Zero();
+    const std::size_t end = std::min(n, (c + 1) * detail::k_body_chunk);
+    for (std::size_t b = c * detail::k_body_chunk; b < end; ++b) {
+      Vec3 fb = Vec3::Zero();
+      Vec3 tb = Vec3::Zero();
+      double stiffness = 0.0;
+      for (std::int32_t m = members_.begin[b]; m < members_.begin[b + 1]; ++m) {
+        Vec3 fm = Vec3::Zero();
+        Vec3 tm = Vec3::Zero();
+        for (std::int32_t k = first_begin[m]; k < first_begin[m + 1]; ++k) {
+          if (body_damping) stiffness += kn[k];
+          fm = sub3(fm, force[k]);
+          tm = add3(tm, torque_first[k]);
+        }
+        for (std::int32_t k = second_begin[m]; k < second_begin[m + 1]; ++k) {
+          const std::int32_t pr = second_pairs[k];
+          if (body_damping) stiffness += kn[pr];
+          fm = add3(fm, force[pr]);
+          tm = add3(tm, torque_second[pr]);
+        }
+        const Vec3& arm = member_arm_[static_cast<std::size_t>(m)];
+        fb = add3(fb, fm);
+        tb = add3(tb, add3(tm, cross3(arm, fm)));
+        // sum_c l_body (x) f = sum_c l_member (x) f - sum_members arm (x) F_member.
+        correction -= arm * fm.transpose();
+      }
+      p.force[b] = fb;
+      p.torque[b] = tb;
+      Vec3 vb = p.velocity[b];
+      Vec3 wb = p.angular_velocity[b];
+      if (body_damping) rate[b] = two_beta * std::sqrt(stiffness * inverse_mass_[b]);
+      const Vec3& moments = principal_moments_[b];
+      if (half_dt > 0.0) {
+        if (alpha > 0.0) {
+          local_work += detail::local_damping(fb, vb, alpha, half_dt);
+          local_work += detail::local_damping(tb, wb, alpha, half_dt);
+        }
+        if (body_damping) body_work += detail::body_damping(fb, vb, p.mass[b] * rate[b], half_dt);
+        vb = axpy3(vb, half_dt * inverse_mass_[b], fb);
+        if (isotropic_[b]) {
+          wb = axpy3(wb, half_dt * inverse_inertia_[b], tb);
+        } else {
+          const Quat& q = p.orientation[b];
+          wb = rigid::angular_velocity(q, moments, axpy3(rigid::angular_momentum(q, moments, wb), half_dt, tb));
+        }
+        p.velocity[b] = vb;
+        p.angular_velocity[b] = wb;
+      }
+      const double mb = p.mass[b];
+      const Vec3 mv = scale3(mb, vb);
+      ks[0] += mv.x() * vb.x();
+      ks[1] += mv.x() * vb.y();
+      ks[2] += mv.x() * vb.z();
+      ks[3] += mv.y() * vb.y();
+      ks[4] += mv.y() * vb.z();
+      ks[5] += mv.z() * vb.z();
+      const double spin = isotropic_[b] ? 0.5 * moments[0] * norm2(wb) : rigid::rotational_energy(p.orientation[b], moments, wb);
+      kinetic += 0.5 * mb * norm2(vb) + spin;
+    }
+    acc.kinetic_sum << ks[0], ks[1], ks[2], ks[1], ks[3], ks[4], ks[2], ks[4], ks[5];
+    acc.kinetic_energy = kinetic;
+    acc.local_work = local_work;
+    acc.body_work = body_work;
+    acc.branch_correction = correction;
+  }
+  kinetic_sum_.setZero();
+  kinetic_energy_ = 0.0;
+  double work = 0.0;
+  double body_work = 0.0;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    kinetic_sum_ += body_chunks_[c].kinetic_sum;
+    kinetic_energy_ += body_chunks_[c].kinetic_energy;
+    work += body_chunks_[c].local_work;
+    body_work += body_chunks_[c].body_work;
+    contact_sum_ += body_chunks_[c].branch_correction;
+  }
+  step_local_damping_work_ += work;
+  step_body_damping_work_ += body_work;
+}
+
 void Simulation::check_health(bool full_scan) {
   const Particles& p = sys_.particles;
   const ContactStore& s = sys_.contacts;
@@ -723,8 +987,11 @@ void Simulation::check_health(bool full_scan) {
     msg << "step " << sys_.step << ": ";
     if (max_overlap_pair_ >= 0) {
       const auto pr = static_cast<std::size_t>(max_overlap_pair_);
-      msg << "particles id " << p.id[static_cast<std::size_t>(s.first[pr])] << " and id "
-          << p.id[static_cast<std::size_t>(s.second[pr])] << " overlap by " << max_overlap_ratio_
+      auto body_of = [&](std::int32_t row) {
+        return static_cast<std::size_t>(clusters_ ? members_.body[static_cast<std::size_t>(row)] : row);
+      };
+      msg << "particles id " << p.id[body_of(s.first[pr])] << " and id " << p.id[body_of(s.second[pr])]
+          << (clusters_ ? " (member spheres)" : "") << " overlap by " << max_overlap_ratio_
           << " of the smaller radius, above key 'max_overlap_ratio' = " << options_.max_overlap_ratio
           << ": the material is too soft for the load (key 'shear_modulus'), or the time step or loading rate is "
              "too large";

@@ -61,6 +61,7 @@ struct BodyChunk {
   double local_work;        ///< local damping dissipation, J
   double body_work;         ///< body damping dissipation, J
   double max_drift2;        ///< largest squared non-affine displacement since the build, m^2
+  geom::Mat3 branch_correction;  ///< clusters: -sum over members of arm (x) member force, N m
 };
 
 /// Cundall local damping: f_k -= alpha |f_k| sign(v_k); returns the work it dissipates over

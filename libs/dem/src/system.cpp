@@ -21,6 +21,45 @@ std::size_t System::add_sphere(std::int64_t particle_id, double radius, const Ve
                        position, 0);
 }
 
+std::size_t System::add_particle(std::int64_t particle_id, std::int32_t species, double size, const Vec3& position,
+                                 const Quat& orientation) {
+  if (species < 0 || species >= shapes.size()) {
+    throw bad_input("system: particle id " + std::to_string(particle_id) + " has shape index " + std::to_string(species) +
+                    ", the shape table holds " + std::to_string(shapes.size()));
+  }
+  const geom::MassProperties mp = geom::mass_properties(shapes.body(species), size, density);
+  const std::size_t row = particles.add(particle_id, size, mp.mass, mp.inertia.sum() / 3.0, position, species);
+  particles.orientation[row] = orientation.normalized();
+  return row;
+}
+
+MemberLayout member_layout(const System& system) {
+  const Particles& p = system.particles;
+  MemberLayout m;
+  m.begin.resize(p.size() + 1, 0);
+  for (std::size_t b = 0; b < p.size(); ++b) {
+    const geom::BodyShape& shape = system.shapes.body(p.species[b]);
+    m.begin[b] = static_cast<std::int32_t>(m.body.size());
+    for (std::size_t k = 0; k < shape.members.size(); ++k) {
+      m.body.push_back(static_cast<std::int32_t>(b));
+      m.index.push_back(static_cast<std::int32_t>(k));
+      m.radius.push_back(shape.members[k].radius * p.radius[b]);
+      m.offset.push_back(shape.members[k].centre * p.radius[b]);
+    }
+  }
+  m.begin[p.size()] = static_cast<std::int32_t>(m.body.size());
+  return m;
+}
+
+std::vector<Vec3> member_positions(const System& system, const MemberLayout& layout) {
+  std::vector<Vec3> x(layout.size());
+  for (std::size_t k = 0; k < layout.size(); ++k) {
+    const auto b = static_cast<std::size_t>(layout.body[k]);
+    x[k] = system.particles.position[b] + system.particles.orientation[b] * layout.offset[k];
+  }
+  return x;
+}
+
 namespace {
 
 /// Negate the odd fields of a history record (the pair's roles exchanged).
@@ -42,13 +81,18 @@ std::vector<ContactRecord> contact_records(const System& system) {
     const auto constants = Model::prepare(system.law);
     const ContactStore& c = system.contacts;
     const Particles& p = system.particles;
+    const MemberLayout members = member_layout(system);
     const std::size_t width = c.history_width();
     std::vector<ContactRecord> records;
     for (std::size_t pr = 0; pr < c.size(); ++pr) {
       if (!c.touching(pr)) continue;
-      const auto i = static_cast<std::size_t>(c.first[pr]);
-      const auto j = static_cast<std::size_t>(c.second[pr]);
+      const auto mi = static_cast<std::size_t>(c.first[pr]);
+      const auto mj = static_cast<std::size_t>(c.second[pr]);
+      const auto i = static_cast<std::size_t>(members.body[mi]);
+      const auto j = static_cast<std::size_t>(members.body[mj]);
       ContactRecord r;
+      r.first_sub = members.index[mi];
+      r.second_sub = members.index[mj];
       Vec3i image = image_shift(c.image[pr]);
       r.branch = p.position[j] + system.cell.image_offset(image) - p.position[i];
       r.normal = c.normal[pr];
@@ -59,7 +103,9 @@ std::vector<ContactRecord> contact_records(const System& system) {
       History h;
       std::copy_n(c.history_of(pr), width, reinterpret_cast<double*>(&h));
       r.tangential_force = Model::tangential_force(h);
-      const double reff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+      const double ri = members.radius[mi];
+      const double rj = members.radius[mj];
+      const double reff = ri * rj / (ri + rj);
       const double kt = Model::tangential_stiffness(constants, r.overlap, reff);
       r.tangential_displacement = kt > 0.0 ? Vec3(-r.tangential_force / kt) : Vec3(Vec3::Zero());
       r.sliding = (c.flags[pr] & k_sliding) != 0;
@@ -67,6 +113,7 @@ std::vector<ContactRecord> contact_records(const System& system) {
       r.second_id = p.id[j];
       if (r.first_id > r.second_id) {
         std::swap(r.first_id, r.second_id);
+        std::swap(r.first_sub, r.second_sub);
         image = -image;
         r.branch = -r.branch;
         r.normal = -r.normal;
@@ -79,7 +126,9 @@ std::vector<ContactRecord> contact_records(const System& system) {
       records.push_back(std::move(r));
     }
     std::sort(records.begin(), records.end(), [](const ContactRecord& a, const ContactRecord& b) {
-      return a.first_id != b.first_id ? a.first_id < b.first_id : a.second_id < b.second_id;
+      if (a.first_id != b.first_id) return a.first_id < b.first_id;
+      if (a.second_id != b.second_id) return a.second_id < b.second_id;
+      return a.first_sub != b.first_sub ? a.first_sub < b.first_sub : a.second_sub < b.second_sub;
     });
     return records;
   });
@@ -90,6 +139,12 @@ void restore_contacts(System& system, const std::vector<ContactRecord>& records)
   const Particles& p = system.particles;
   std::unordered_map<std::int64_t, std::int32_t> row;
   for (std::size_t b = 0; b < p.size(); ++b) row[p.id[b]] = static_cast<std::int32_t>(b);
+  const MemberLayout members = member_layout(system);
+  // Member row of (body row, sub-sphere index), or -1 when the shape has no such member.
+  const auto member_row = [&](std::int32_t body, std::int32_t sub) {
+    const auto b = static_cast<std::size_t>(body);
+    return sub >= 0 && sub < members.begin[b + 1] - members.begin[b] ? members.begin[b] + sub : -1;
+  };
   ContactStore c;
   c.set_history_layout(contact::k_models[index].history);
   const std::size_t width = c.history_width();
@@ -107,8 +162,13 @@ void restore_contacts(System& system, const std::vector<ContactRecord>& records)
                       ") holds " + std::to_string(r.history.size()) + " history values, model '" + system.law.model +
                       "' needs " + std::to_string(width));
     }
-    std::int32_t i = fi->second;
-    std::int32_t j = fj->second;
+    std::int32_t i = member_row(fi->second, r.first_sub);
+    std::int32_t j = member_row(fj->second, r.second_sub);
+    if (i < 0 || j < 0 || fi->second == fj->second) {
+      throw bad_input("contact history: contact (" + std::to_string(r.first_id) + ", " + std::to_string(r.second_id) +
+                      ") names sub-spheres (" + std::to_string(r.first_sub) + ", " + std::to_string(r.second_sub) +
+                      ") that the particles' shapes do not have, or joins a particle to itself");
+    }
     c.first[k] = i;
     c.second[k] = j;
     c.normal[k] = r.normal;

@@ -26,6 +26,8 @@ struct ContactEvent {
   std::int64_t second_id;  ///< stable id of the second particle
   double normal_force;     ///< elastic normal force, N
   geom::Vec3 normal;       ///< contact normal, from first to second (last value for `broken`)
+  std::int32_t first_sub = 0;   ///< member (sub-sphere) of the first particle (0 for spheres)
+  std::int32_t second_sub = 0;  ///< member of the second particle
 };
 
 /// Receives the events of each step (in a fixed, thread-independent order).

@@ -98,6 +98,12 @@ class Simulation {
   [[nodiscard]] int threads() const { return threads_; }
   /// Contacts per force-loop step (1: scalar; 2: SSE2 pairs). Results do not depend on it.
   [[nodiscard]] int vector_width() const { return width_; }
+  /// True when the scene holds non-sphere shapes (contacts between member spheres).
+  [[nodiscard]] bool clusters() const { return clusters_; }
+  /// Rows the contact store refers to: member spheres (bodies in a sphere-only scene).
+  [[nodiscard]] std::size_t contact_rows() const {
+    return clusters_ ? members_.size() : sys_.particles.size();
+  }
 
  private:
   friend struct detail::CheckpointAccess;
@@ -112,6 +118,11 @@ class Simulation {
   void build_neighbours();
   void kick_drift(double dt);
   void gather_kick(double half_dt);
+  /// Cluster scenes: the rigid-body kick and drift, and the gather over members to bodies.
+  void kick_drift_clusters(double dt);
+  void gather_kick_clusters(double half_dt);
+  /// Cluster scenes: member arms, positions, velocities and spins from the bodies' state.
+  void update_member_motion();
   void check_health(bool full_scan);
   void update_caches();
   /// Recompute every cache derived from the System (after restore from a KernelImage).
@@ -140,6 +151,20 @@ class Simulation {
   double max_radius_ = 0.0;
   double min_radius_ = 0.0;
   double min_mass_ = 0.0;
+
+  // Cluster scenes (clusters_): member spheres, rows contiguous per body (member_layout); the
+  // force loop runs over them exactly as over spheres.
+  bool clusters_ = false;
+  MemberLayout members_;
+  std::vector<Vec3> member_arm_;             ///< R(q) offset, m
+  std::vector<Vec3> member_position_;        ///< x_b + arm, m
+  std::vector<Vec3> member_velocity_;        ///< fluctuation about L x_member: v'_b + w x arm - L arm, m/s
+  std::vector<Vec3> member_spin_;            ///< w_b, rad/s
+  std::vector<std::int64_t> member_body_id_; ///< id of the member's body
+  std::vector<Vec3> principal_moments_;      ///< per body, kg m^2
+  std::vector<std::uint8_t> isotropic_;      ///< per body: equal principal moments
+  std::vector<double> outer_radius_;         ///< per body: farthest member surface from the centre, m
+  double max_outer_radius_ = 0.0;            ///< m
 
   // Neighbour bookkeeping.
   std::vector<Vec3> build_position_;  ///< positions at the last build, m

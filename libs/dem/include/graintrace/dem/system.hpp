@@ -44,15 +44,39 @@ struct System {
 
   /// Append a sphere of radius r (m) at x with mass and inertia from the density; returns its row.
   std::size_t add_sphere(std::int64_t id, double radius, const Vec3& position);
+  /// Append a particle of shape `species` (an index into `shapes`) scaled by its nominal radius
+  /// `size` (m), centre of mass at x, orientation q (body principal frame to world), with the
+  /// union's mass and inertia from the density; returns its row. Particles::inertia holds the
+  /// mean principal moment (the kernel takes the principal moments from the shape table).
+  std::size_t add_particle(std::int64_t id, std::int32_t species, double size, const Vec3& position,
+                           const Quat& orientation = Quat::Identity());
 };
+
+/// Where the member spheres of a scene's particles are. Contacts are between members: body b's
+/// members are rows [begin[b], begin[b+1]) in shape order, so in a sphere-only scene a member
+/// row is the body row.
+struct MemberLayout {
+  std::vector<std::int32_t> begin;  ///< bodies + 1 offsets
+  std::vector<std::int32_t> body;   ///< body row of each member
+  std::vector<std::int32_t> index;  ///< index of the member within its shape
+  std::vector<double> radius;       ///< member radius, m
+  std::vector<Vec3> offset;         ///< centre in the body's principal frame about its centre of mass, m
+  [[nodiscard]] std::size_t size() const { return body.size(); }
+};
+/// The member layout of `system` for its current row order.
+[[nodiscard]] MemberLayout member_layout(const System& system);
+/// World position x_b + R(q_b) s of every member (positions as stored, not wrapped), m.
+[[nodiscard]] std::vector<Vec3> member_positions(const System& system, const MemberLayout& layout);
 
 /// One touching contact, identified by stable particle ids (first_id < second_id), in the
 /// form the state and snapshot files use.
 struct ContactRecord {
   std::int64_t first_id;           ///< id of the first particle
   std::int64_t second_id;          ///< id of the second particle
+  std::int32_t first_sub = 0;      ///< member (sub-sphere) index within the first particle's shape
+  std::int32_t second_sub = 0;     ///< member index within the second particle's shape
   Vec3i image;                     ///< image n: l = x_second + H n - x_first (positions as stored)
-  Vec3 branch;                     ///< l, m
+  Vec3 branch;                     ///< l, m, between the particles' centres
   Vec3 normal;                     ///< unit normal, first to second
   double overlap;                  ///< m
   double normal_force;             ///< elastic normal force, N
@@ -63,7 +87,7 @@ struct ContactRecord {
   std::vector<double> history;     ///< the model's history record, odd fields signed for first_id < second_id
 };
 
-/// The touching contacts, ordered by (first_id, second_id).
+/// The touching contacts, ordered by (first_id, second_id, first_sub, second_sub).
 [[nodiscard]] std::vector<ContactRecord> contact_records(const System& system);
 
 /// Seed the contacts (e.g. from a state file) before the first step: each record's pair gets
