@@ -8,9 +8,18 @@ description: >
   the cell matrix H (lattice vectors as columns) is its transpose. Positions are Cartesian and
   wrapped into the cell. Velocities are fluctuations about the cell's affine field L x. Each
   particle is an instance of a shape from /shapes, scaled by its `radius` (for a sphere, its
-  radius; for a cluster, the factor its unit-size shape is scaled by); /shapes lists each
-  shape's sub-spheres in a body frame of unit size, in CSR form (sphere_offset[s] ..
-  sphere_offset[s+1]). Ids are stable across stages; row order may change.
+  radius; for a cluster, its nominal radius r, the factor its unit-size shape is scaled by);
+  /shapes lists each shape's sub-spheres in a body frame of unit size, in CSR form
+  (sphere_offset[s] .. sphere_offset[s+1]); shape 0 is always the unit sphere. For a cluster,
+  `position` is the centre of mass of the union of its sub-spheres (overlaps counted once),
+  `mass` is density x union volume x r^3, and `orientation` turns the shape's principal frame
+  about that centre into the world frame, so sub-sphere k sits at
+  position + R(orientation) A^T (c_k - g) r, with g and A the unit shape's centre of mass and
+  principal axes (for the octahedral cluster "cluster7" g = 0 and A = I: position + R c_k r).
+  gt-pack's cluster7 uses Kuhn's DEMPLA inputs: central radius 0.8, six satellites of radius
+  0.6 at 0.64 on +-x, +-y, +-z, in units of r, with r = half the size drawn from the size
+  distribution (outer diameter 1.24 D, volume-equivalent diameter 1.033 D).
+  Ids are stable across stages; row order may change.
 dimensions:
   N: particles
   S: shapes

@@ -1,5 +1,5 @@
-// gt-pack: generate a packing (random loose spheres in a periodic cube) or build one from a
-// CSV particle list or a LAMMPS data file given with -i.
+// gt-pack: generate a packing (random loose spheres or octahedral sphere clusters in a periodic
+// cube) or build one from a CSV particle list or a LAMMPS data file given with -i.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -14,7 +14,7 @@ using namespace graintrace;
 int main(int argc, char** argv) {
   AppSpec spec;
   spec.name = "gt-pack";
-  spec.summary = "Generate a random packing of spheres in a periodic cell, or import one (-i list.csv | -i file.data)";
+  spec.summary = "Generate a random packing of spheres or sphere clusters in a periodic cell, or import one (-i list.csv | -i file.data)";
   spec.min_inputs = 0;
   spec.max_inputs = 1;
   spec.params.integer("count", 6400, "", "number of spheres (random packing)", Range::positive(1e9))
@@ -26,6 +26,15 @@ int main(int argc, char** argv) {
       .integer("seed", 1, "", "random seed: same seed, same packing")
       .real("density", 2650, "kg m-3", "solid density (quartz; our choice, the paper gives none)", Range::positive(1e5))
       .integer("max_attempts", 1000000, "", "placement attempts per sphere before giving up", Range::closed(1, 1e12))
+      .string("shape", "sphere",
+              "particle shape of a random packing: sphere, or cluster7 (the paper's octahedral 7-sphere cluster; "
+              "its nominal radius is half the drawn diameter)")
+      .real("cluster_central_radius", 0.8, "1", "cluster7: central sphere radius, units of the nominal radius (Kuhn's 0.8)",
+            Range::open(0, 10))
+      .real("cluster_satellite_radius", 0.6, "1", "cluster7: satellite radius, units of the nominal radius (Kuhn's 0.6)",
+            Range::open(0, 10))
+      .real("cluster_satellite_distance", 0.64, "1",
+            "cluster7: centre-to-satellite distance, units of the nominal radius (Kuhn's 0.64)", Range::open(0, 10))
       .string("input_format", "auto", "format of -i: csv, lammps, or auto (by extension: .csv is CSV)")
       .real_list("cell", {}, "m", "cell of a CSV import: 3 edge lengths or the 9 entries of H row-major");
   return run_app(argc, argv, spec, [](AppContext& context) {
@@ -42,7 +51,13 @@ int main(int argc, char** argv) {
       request.seed = static_cast<std::uint64_t>(params.integer("seed"));
       request.density = params.real("density");
       request.max_attempts = params.integer("max_attempts");
-      spdlog::info("placing {} spheres at solid fraction {}", request.count, request.solid_fraction);
+      request.shape = params.string("shape");
+      request.cluster = {params.real("cluster_central_radius"), params.real("cluster_satellite_radius"),
+                         params.real("cluster_satellite_distance")};
+      if (request.shape != "sphere" && request.shape != "cluster7")
+        throw bad_input(params.source() + ": key 'shape': expected sphere or cluster7, found '" + request.shape + "'");
+      spdlog::info("placing {} {} at solid fraction {}", request.count,
+                   request.shape == "sphere" ? "spheres" : "octahedral clusters", request.solid_fraction);
       particles = packing::make_random_packing(request);
       generation = {"random", packing::SizeDistribution::name(), params.integer("seed")};
     } else {
@@ -66,6 +81,6 @@ int main(int argc, char** argv) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     packing::write_packing_file(context.output, particles, generation, context.provenance, wall);
     spdlog::info("wrote {} ({} particles, solid fraction {:.4f}, {:.2f} s)", context.output.string(), particles.size(),
-                 packing::sphere_solid_fraction(particles), wall);
+                 packing::solid_fraction(particles), wall);
   });
 }
