@@ -8,7 +8,8 @@ description: >
   loading, so log strains are eps_ii = ln(H_ii / H0_ii). /contacts holds one row per active
   contact, identified by particle ids (first < second) and sub-sphere indices within each
   particle's shape; `image` is the periodic image n (integers) such that the branch vector is
-  x_second + H n - x_first; normal and overlap are those of the last evaluation, tangential_force
+  x_second + H n - x_first (particle centres; for clusters the two sub-spheres' centres follow from
+  their particles' positions and orientations, same image); normal and overlap are those of the last evaluation, tangential_force
   the model's elastic tangential force on the second particle, and /contacts/history each
   contact's history record exactly as the kernel holds it (so a continued run reproduces the
   bits of an uninterrupted one), laid out as /contact_law/history_field lists (names, units,
@@ -40,7 +41,7 @@ datasets:
   /cell/velocity_gradient: {dtype: float64, shape: [3, 3], unit: s-1, description: "L, row-major"}
   /cell/reference_edges: {dtype: float64, shape: [3, 3], unit: m, description: "box edges (rows) at the start of loading"}
   /contacts/particle_id: {dtype: int64, shape: [C, 2], unit: "", description: "ids of the two particles, first < second"}
-  /contacts/sub_sphere: {dtype: int32, shape: [C, 2], unit: "", description: "sub-sphere index within each particle's shape"}
+  /contacts/sub_sphere: {dtype: int32, shape: [C, 2], unit: "", description: "sub-sphere index within each particle's shape (0 for spheres); a contact is between two sub-spheres of different particles, each with its own history"}
   /contacts/image: {dtype: int32, shape: [C, 3], unit: "", description: "periodic image n of the second particle"}
   /contacts/normal: {dtype: float64, shape: [C, 3], unit: "1", description: "unit normal, first to second, as last evaluated"}
   /contacts/overlap: {dtype: float64, shape: [C], unit: m, description: "overlap at the last evaluation"}

@@ -179,6 +179,9 @@ int main(int argc, char** argv) {
     stages::Snapshots snapshots;
     const std::vector<double> track_window = params.real_list("track_window");
     if (track_window.size() != 2) throw bad_input("key 'track_window': expected [begin, end]");
+    if (!system.shapes.spheres_only() && params.integer("track_count") > 0)
+      throw bad_input(params.source() + ": key 'track_count': contact tracks follow sphere contacts only so far; "
+                      "set track_count: 0 for a scene of sphere clusters");
     stages::Tracks tracks(system, {track_window[0], track_window[1]}, params.integer("track_count"),
                           params.integer("track_interval"));
     simulation.set_observer(&journal);

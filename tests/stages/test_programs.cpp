@@ -337,3 +337,47 @@ TEST(Programs, DamagedCheckpointIsNamedAndNoResumeStartsOver) {
   EXPECT_EQ(fresh.exit_code, 0) << fresh.err;
   EXPECT_TRUE(fs::exists(work_dir() / "d.h5"));
 }
+
+// A small scene of the paper's second assembly through gt-pack, gt-compact and gt-triax: 200
+// octahedral 7-sphere clusters packed loose (no member overlaps), compacted by the servo to
+// 100 kPa and sheared a short way. The state carries the shape table and member contacts
+// (/contacts/sub_sphere); the journal of member contacts balances (initial + created - broken
+// = final), and contact tracks (sphere-only so far) are refused with the key named.
+TEST(Programs, ClusterSceneRunsThroughPackCompactAndTriax) {
+  ASSERT_EQ(run("gt-pack --set shape=cluster7 --set count=200 --set solid_fraction=0.3 --set seed=3 -o k200.h5")
+                .exit_code,
+            0);
+  Result r = run("gt-compact -i k200.h5 -o kc200.h5 --threads 1 --set pressure_tolerance=0.05 "
+                 "--set unbalanced_tolerance=0.05 --set kinetic_tolerance=0.01 --set check_interval=500");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  {
+    const io::File file = io::open_checked((work_dir() / "kc200.h5").string(), {"graintrace.state"});
+    const io::Group root = file.root();
+    const auto names = root.read_strings("shapes/name");
+    ASSERT_EQ(names.size(), 2u);
+    EXPECT_EQ(names[1], "cluster7");
+    const auto species = root.read<std::int32_t>("particles/all/species");
+    EXPECT_TRUE(std::all_of(species.begin(), species.end(), [](std::int32_t s) { return s == 1; }));
+    const auto subs = root.read<std::int32_t>("contacts/sub_sphere");
+    ASSERT_GT(subs.size(), 400u);
+    EXPECT_TRUE(std::any_of(subs.begin(), subs.end(), [](std::int32_t s) { return s > 0; }));
+    EXPECT_TRUE(std::all_of(subs.begin(), subs.end(), [](std::int32_t s) { return s >= 0 && s < 7; }));
+  }
+  r = run("gt-triax -i kc200.h5 -o kt200.h5 --threads 1 --set final_strain=0.0005 --set track_count=0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::File file = io::open_checked((work_dir() / "kt200.h5").string(), {"graintrace.triax"});
+  const io::Group root = file.root();
+  const auto kind = root.read<std::uint8_t>("journal/kind");
+  const auto created = std::count(kind.begin(), kind.end(), 0);
+  const auto broken = std::count(kind.begin(), kind.end(), 1);
+  const auto initial = static_cast<long>(root.dataset_shape("journal/initial/normal_force")[0]);
+  const auto final_contacts = static_cast<long>(root.dataset_shape("contacts/particle_id")[0]);
+  EXPECT_GT(created, 0);
+  EXPECT_EQ(initial + created - broken, final_contacts);
+  const auto strain = root.read<double>("series/strain");  // rows (eps11, eps22, eps33)
+  EXPECT_LE(strain[strain.size() - 3], -0.0005);
+  // Tracks follow sphere contacts only: refused, naming the key.
+  r = run("gt-triax -i kc200.h5 -o kx200.h5 --threads 1 --set final_strain=0.0005");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("track_count"), std::string::npos) << r.err;
+}

@@ -33,12 +33,14 @@ geom::ShapeTable shape_table(const io::ShapeTable& shapes, const std::string& fi
     }
     if (s == 0) {
       if (!shape.is_sphere())
-        throw bad_input(file + ": dataset /shapes: shape 0 is '" + shape.name + "'; only spheres are simulated yet");
+        throw bad_input(file + ": dataset /shapes: shape 0 is '" + shape.name + "'; shape 0 must be the unit sphere");
       continue;
     }
-    if (!shape.is_sphere())
-      throw bad_input(file + ": dataset /shapes: shape '" + shape.name + "' is a cluster; only spheres are simulated yet");
-    table.add(std::move(shape));
+    try {
+      table.add(std::move(shape));
+    } catch (const Error& e) {
+      throw bad_input(file + ": dataset /shapes: shape " + std::to_string(s) + ": " + e.what());
+    }
   }
   return table;
 }
@@ -68,8 +70,12 @@ Scene read_scene(const std::string& path) {
   for (std::size_t k = 0; k < data.size(); ++k) {
     const double r = data.radius[k];
     const geom::Vec3 x(data.position[3 * k], data.position[3 * k + 1], data.position[3 * k + 2]);
-    const std::size_t row =
-        system.particles.add(data.id[k], r, data.mass[k], 0.4 * data.mass[k] * r * r, x, data.species[k]);
+    // Spheres: (2/5) m r^2; other shapes: the union's mean principal moment for this mass (the
+    // kernel takes the principal moments from the shape table).
+    const geom::BodyShape& body = system.shapes.body(data.species[k]);
+    const double inertia =
+        body.sphere ? 0.4 * data.mass[k] * r * r : data.mass[k] / body.volume * r * r * body.principal_moments.sum() / 3.0;
+    const std::size_t row = system.particles.add(data.id[k], r, data.mass[k], inertia, x, data.species[k]);
     system.particles.velocity[row] = geom::Vec3(data.velocity[3 * k], data.velocity[3 * k + 1], data.velocity[3 * k + 2]);
     system.particles.angular_velocity[row] =
         geom::Vec3(data.angular_velocity[3 * k], data.angular_velocity[3 * k + 1], data.angular_velocity[3 * k + 2]);
@@ -109,6 +115,7 @@ Scene read_scene(const std::string& path) {
     throw bad_input(path + ": dataset /contact_law/history_field does not list the history fields of model '" +
                     law.model + "' as this program defines them");
   const auto ids = root.read<std::int64_t>("contacts/particle_id");
+  const auto subs = root.read<std::int32_t>("contacts/sub_sphere");
   const auto images = root.read<std::int32_t>("contacts/image");
   const auto normal = root.read<double>("contacts/normal");
   const auto overlap = root.read<double>("contacts/overlap");
@@ -126,6 +133,10 @@ Scene read_scene(const std::string& path) {
     record.branch = record.force = record.tangential_displacement = geom::Vec3::Zero();
     record.first_id = ids[2 * c];
     record.second_id = ids[2 * c + 1];
+    if (subs.size() != ids.size())
+      throw bad_input(path + ": dataset /contacts/sub_sphere: expected " + std::to_string(ids.size() / 2) + " rows");
+    record.first_sub = subs[2 * c];
+    record.second_sub = subs[2 * c + 1];
     record.image = geom::Vec3i(images[3 * c], images[3 * c + 1], images[3 * c + 2]);
     record.normal = geom::Vec3(normal[3 * c], normal[3 * c + 1], normal[3 * c + 2]);
     record.overlap = overlap[c];
@@ -225,12 +236,13 @@ void write_state(const io::Group& root, const dem::System& system, const geom::M
   const auto& records = view.contacts;
   const hsize_t c = records.size();
   std::vector<std::int64_t> ids;
-  std::vector<std::int32_t> sub(2 * c, 0), images;
+  std::vector<std::int32_t> sub, images;
   std::vector<double> normal, overlap, normal_force, tangential, history;
   std::vector<std::uint8_t> sliding;
   for (const auto& r : records) {
     history.insert(history.end(), r.history.begin(), r.history.end());
     ids.insert(ids.end(), {r.first_id, r.second_id});
+    sub.insert(sub.end(), {r.first_sub, r.second_sub});
     images.insert(images.end(), {r.image[0], r.image[1], r.image[2]});
     normal.insert(normal.end(), {r.normal[0], r.normal[1], r.normal[2]});
     overlap.push_back(r.overlap);

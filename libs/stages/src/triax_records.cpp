@@ -123,18 +123,23 @@ Journal::Journal(const dem::System& system, const geom::Mat3& reference_lattice,
     ++contacts_of_[r.first_id];
     ++contacts_of_[r.second_id];
     initial_id_.insert(initial_id_.end(), {r.first_id, r.second_id});
+    initial_sub_.insert(initial_sub_.end(), {r.first_sub, r.second_sub});
     initial_force_.push_back(r.normal_force);
     initial_strong_.push_back(r.normal_force > strong_force_ratio * mean ? 1 : 0);
-    if (initial_strong_.back()) strength_[{r.first_id, r.second_id}] = {true, true, r.normal_force, strong_force_ratio * mean};
+    if (initial_strong_.back())
+      strength_[{r.first_id, r.second_id, r.first_sub, r.second_sub}] = {true, true, r.normal_force,
+                                                                           strong_force_ratio * mean};
   }
 }
 
-void Journal::append(std::int64_t step, double strain, std::uint8_t kind, std::int64_t a, std::int64_t b, double force,
+void Journal::append(std::int64_t step, double strain, std::uint8_t kind, const Key& key, double force,
                      double threshold) {
+  const auto& [a, b, sa, sb] = key;
   step_.push_back(step);
   strain_.push_back(strain);
   kind_.push_back(kind);
   particle_id_.insert(particle_id_.end(), {a, b});
+  sub_sphere_.insert(sub_sphere_.end(), {sa, sb});
   normal_force_.push_back(force);
   mean_normal_force_.push_back(threshold);
   contact_count_.insert(contact_count_.end(), {contacts_of_[a], contacts_of_[b]});
@@ -143,20 +148,22 @@ void Journal::append(std::int64_t step, double strain, std::uint8_t kind, std::i
 void Journal::on_events(std::span<const dem::ContactEvent> events, double strong_threshold) {
   const double strain = log_strain(system_.cell, reference_lattice_)[0];
   for (const auto& e : events) {
-    const std::int64_t a = std::min(e.first_id, e.second_id), b = std::max(e.first_id, e.second_id);
+    const bool swap = e.first_id > e.second_id;
+    const std::int64_t a = swap ? e.second_id : e.first_id, b = swap ? e.first_id : e.second_id;
+    const Key key{a, b, swap ? e.second_sub : e.first_sub, swap ? e.first_sub : e.second_sub};
     switch (e.kind) {
       case dem::ContactEventKind::created:
         ++contacts_of_[a];
         ++contacts_of_[b];
-        append(e.step, strain, 0, a, b, e.normal_force, strong_threshold);
+        append(e.step, strain, 0, key, e.normal_force, strong_threshold);
         break;
       case dem::ContactEventKind::broken: {
         --contacts_of_[a];
         --contacts_of_[b];
-        const auto it = strength_.find({a, b});
-        if (it != strength_.end() && it->second.recorded) append(e.step, strain, 3, a, b, e.normal_force, strong_threshold);
+        const auto it = strength_.find(key);
+        if (it != strength_.end() && it->second.recorded) append(e.step, strain, 3, key, e.normal_force, strong_threshold);
         if (it != strength_.end()) strength_.erase(it);
-        append(e.step, strain, 1, a, b, e.normal_force, strong_threshold);
+        append(e.step, strain, 1, key, e.normal_force, strong_threshold);
         break;
       }
       case dem::ContactEventKind::became_strong:
@@ -166,16 +173,16 @@ void Journal::on_events(std::span<const dem::ContactEvent> events, double strong
           // Written at once, but only when it changes the state the journal holds: the kernel's
           // flags start without the strong state of /journal/initial/strong (a contact strong
           // at the start crosses "to strong" at the first step), which was written twice.
-          const auto it = strength_.find({a, b});
+          const auto it = strength_.find(key);
           if (strong == (it != strength_.end() && it->second.recorded)) break;
-          append(e.step, strain, strong ? 2 : 3, a, b, e.normal_force, strong_threshold);
+          append(e.step, strain, strong ? 2 : 3, key, e.normal_force, strong_threshold);
           if (strong)
-            strength_[{a, b}] = {true, true, e.normal_force, strong_threshold};
+            strength_[key] = {true, true, e.normal_force, strong_threshold};
           else
             strength_.erase(it);
           break;
         }
-        auto [it, inserted] = strength_.try_emplace({a, b});
+        auto [it, inserted] = strength_.try_emplace(key);
         if (inserted) it->second.recorded = !strong;  // it was recorded in the other state
         it->second = {strong, it->second.recorded, e.normal_force, strong_threshold};
         break;
@@ -190,7 +197,7 @@ void Journal::check() {
   for (auto it = strength_.begin(); it != strength_.end();) {
     Strength& s = it->second;
     if (s.now != s.recorded) {
-      append(system_.step, strain, s.now ? 2 : 3, it->first.first, it->first.second, s.force, s.threshold);
+      append(system_.step, strain, s.now ? 2 : 3, it->first, s.force, s.threshold);
       s.recorded = s.now;
     }
     it = s.now ? std::next(it) : strength_.erase(it);  // weak and written weak: nothing left to track
@@ -205,14 +212,14 @@ void Journal::write(const io::Group& root) const {
   g.write("strain", strain_, {e}, "1");
   g.write("kind", kind_, {e}, "");
   g.write("particle_id", particle_id_, {e, 2}, "");
-  g.write("sub_sphere", std::vector<std::int32_t>(2 * e, 0), {e, 2}, "");
+  g.write("sub_sphere", sub_sphere_, {e, 2}, "");
   g.write("normal_force", normal_force_, {e}, "N");
   g.write("mean_normal_force", mean_normal_force_, {e}, "N");
   g.write("contact_count", contact_count_, {e, 2}, "");
   const io::Group initial = g.create_group("initial");
   const hsize_t i = initial_force_.size();
   initial.write("particle_id", initial_id_, {i, 2}, "");
-  initial.write("sub_sphere", std::vector<std::int32_t>(2 * i, 0), {i, 2}, "");
+  initial.write("sub_sphere", initial_sub_, {i, 2}, "");
   initial.write("normal_force", initial_force_, {i}, "N");
   initial.write("strong", initial_strong_, {i}, "");
 }
@@ -224,10 +231,12 @@ void Journal::read(const io::Group& root) {
   strain_ = g.read<double>("strain");
   kind_ = g.read<std::uint8_t>("kind");
   particle_id_ = g.read<std::int64_t>("particle_id");
+  sub_sphere_ = g.read<std::int32_t>("sub_sphere");
   normal_force_ = g.read<double>("normal_force");
   mean_normal_force_ = g.read<double>("mean_normal_force");
   contact_count_ = g.read<std::int32_t>("contact_count");
   initial_id_ = g.read<std::int64_t>("initial/particle_id");
+  initial_sub_ = g.read<std::int32_t>("initial/sub_sphere");
   initial_force_ = g.read<double>("initial/normal_force");
   initial_strong_ = g.read<std::uint8_t>("initial/strong");
   // Counts now: the initial contacts plus every creation minus every extinction.
@@ -235,14 +244,16 @@ void Journal::read(const io::Group& root) {
   for (const auto id : initial_id_) ++contacts_of_[id];
   strength_.clear();
   for (std::size_t k = 0; k < initial_strong_.size(); ++k)
-    if (initial_strong_[k]) strength_[{initial_id_[2 * k], initial_id_[2 * k + 1]}] = {true, true, initial_force_[k], 0.0};
+    if (initial_strong_[k])
+      strength_[{initial_id_[2 * k], initial_id_[2 * k + 1], initial_sub_[2 * k], initial_sub_[2 * k + 1]}] = {
+          true, true, initial_force_[k], 0.0};
   for (std::size_t k = 0; k < kind_.size(); ++k) {
-    const std::pair<std::int64_t, std::int64_t> pair{particle_id_[2 * k], particle_id_[2 * k + 1]};
+    const Key key{particle_id_[2 * k], particle_id_[2 * k + 1], sub_sphere_[2 * k], sub_sphere_[2 * k + 1]};
     const int delta = kind_[k] == 0 ? 1 : kind_[k] == 1 ? -1 : 0;
-    contacts_of_[pair.first] += delta;
-    contacts_of_[pair.second] += delta;
-    if (kind_[k] == 2) strength_[pair] = {true, true, normal_force_[k], mean_normal_force_[k]};
-    if (kind_[k] == 1 || kind_[k] == 3) strength_.erase(pair);
+    contacts_of_[std::get<0>(key)] += delta;
+    contacts_of_[std::get<1>(key)] += delta;
+    if (kind_[k] == 2) strength_[key] = {true, true, normal_force_[k], mean_normal_force_[k]};
+    if (kind_[k] == 1 || kind_[k] == 3) strength_.erase(key);
   }
 }
 
@@ -309,17 +320,23 @@ void Snapshots::take(const std::string& name, const dem::System& system, double 
   g.add("angular_velocity", p.angular_velocity, {n, 3}, "rad s-1");
   std::unordered_map<std::int64_t, std::size_t> row_of;
   for (std::size_t k = 0; k < n; ++k) row_of[p.id[k]] = k;
-  std::vector<std::int64_t> ids, images, sliding;
+  std::vector<std::int64_t> ids, subs, images, sliding;
   std::vector<double> normal, point, normal_force, tangential_force, tangential_displacement;
   for (const auto& r : view.contacts) {
     ids.insert(ids.end(), {r.first_id, r.second_id});
+    subs.insert(subs.end(), {r.first_sub, r.second_sub});
     images.insert(images.end(), {r.image[0], r.image[1], r.image[2]});
     const std::size_t a = row_of.at(r.first_id);
-    // Contact point: on the line of centres, at the first particle's radius less half the overlap.
-    const double reach = p.radius[a] - 0.5 * r.overlap;
+    // Contact point: on the line of the members' centres, at the first member's radius less half
+    // the overlap (a sphere's member is the sphere itself).
+    const geom::SubSphere& member = system.shapes.body(p.species[a]).members.at(static_cast<std::size_t>(r.first_sub));
+    const geom::Quat q(p.orientation[4 * a], p.orientation[4 * a + 1], p.orientation[4 * a + 2], p.orientation[4 * a + 3]);
+    const geom::Vec3 member_centre =
+        geom::Vec3(p.position[3 * a], p.position[3 * a + 1], p.position[3 * a + 2]) + q * (member.centre * p.radius[a]);
+    const double reach = member.radius * p.radius[a] - 0.5 * r.overlap;
     for (int k = 0; k < 3; ++k) {
       normal.push_back(r.normal[k]);
-      point.push_back(p.position[3 * a + k] + reach * r.normal[k]);
+      point.push_back(member_centre[k] + reach * r.normal[k]);
       tangential_force.push_back(r.tangential_force[k]);
       tangential_displacement.push_back(r.tangential_displacement[k]);
     }
@@ -327,7 +344,7 @@ void Snapshots::take(const std::string& name, const dem::System& system, double 
     sliding.push_back(r.sliding ? 1 : 0);
   }
   g.add("contact_particle_id", io::Dtype::int64, ids, {c, 2}, "");
-  g.add("contact_sub_sphere", io::Dtype::int32, std::vector<std::int64_t>(2 * c, 0), {c, 2}, "");
+  g.add("contact_sub_sphere", io::Dtype::int32, subs, {c, 2}, "");
   g.add("contact_image", io::Dtype::int32, images, {c, 3}, "");
   g.add("contact_normal", normal, {c, 3}, "1");
   g.add("contact_point", point, {c, 3}, "m");

@@ -9,6 +9,7 @@
 #include <graintrace/stages/state_io.hpp>
 
 #include <map>
+#include <tuple>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -57,8 +58,9 @@ class Journal final : public dem::ContactObserver {
  private:
   const dem::System& system_;
   geom::Mat3 reference_lattice_;
-  void append(std::int64_t step, double strain, std::uint8_t kind, std::int64_t a, std::int64_t b, double force,
-              double threshold);
+  /// A contact: particle ids (first < second) and their members' indices (0 for spheres).
+  using Key = std::tuple<std::int64_t, std::int64_t, std::int32_t, std::int32_t>;
+  void append(std::int64_t step, double strain, std::uint8_t kind, const Key& key, double force, double threshold);
   std::int64_t check_interval_;
   std::unordered_map<std::int64_t, std::int32_t> contacts_of_;  ///< id -> touching contacts now
   struct Strength {
@@ -67,8 +69,9 @@ class Journal final : public dem::ContactObserver {
     double force = 0;       ///< normal force at the latest event, N
     double threshold = 0;   ///< strong threshold then, N
   };
-  std::map<std::pair<std::int64_t, std::int64_t>, Strength> strength_;  ///< strong pairs and pairs crossed since the last check
+  std::map<Key, Strength> strength_;  ///< strong contacts and contacts crossed since the last check
   std::vector<std::int64_t> step_, particle_id_;
+  std::vector<std::int32_t> sub_sphere_, initial_sub_;
   std::vector<std::uint8_t> kind_;
   std::vector<double> strain_, normal_force_, mean_normal_force_;
   std::vector<std::int32_t> contact_count_;
