@@ -84,6 +84,25 @@ ParticleData read_particles(const Group& root) {
       throw bad_input(where + "dataset /particles/all/box/edges: the cell has no positive finite volume (found " +
                       std::to_string(volume) + " m3)");
   }
+  {
+    // Each shape a non-empty, in-range CSR slice of finite centres and positive radii.
+    const auto& offset = p.shapes.sphere_offset;
+    const auto members = static_cast<std::int64_t>(p.shapes.sphere_radius.size());
+    if (offset.size() != p.shapes.name.size() + 1 || offset.empty() || offset.front() != 0 || offset.back() != members ||
+        p.shapes.sphere_center.size() != 3 * p.shapes.sphere_radius.size())
+      throw bad_input(where + "dataset /shapes/sphere_offset: expected " + std::to_string(p.shapes.name.size() + 1) +
+                      " offsets from 0 to " + std::to_string(members) + " matching /shapes/sphere_center");
+    for (std::size_t s = 0; s + 1 < offset.size(); ++s)
+      if (!(offset[s + 1] > offset[s]))
+        throw bad_input(where + "dataset /shapes/sphere_offset: shape " + std::to_string(s) +
+                        " has no sub-spheres (offsets must increase)");
+    for (std::size_t k = 0; k < p.shapes.sphere_radius.size(); ++k)
+      if (!(p.shapes.sphere_radius[k] > 0) || !std::isfinite(p.shapes.sphere_radius[k]) ||
+          !std::isfinite(p.shapes.sphere_center[3 * k]) || !std::isfinite(p.shapes.sphere_center[3 * k + 1]) ||
+          !std::isfinite(p.shapes.sphere_center[3 * k + 2]))
+        throw bad_input(where + "dataset /shapes/sphere_radius or sphere_center: sub-sphere " + std::to_string(k) +
+                        " has a non-positive radius or a non-finite centre");
+  }
   for (std::size_t k = 0; k < p.size(); ++k) {
     if (p.species[k] < 0 || p.species[k] >= shape_count)
       throw bad_input(where + "dataset /particles/all/species: row " + std::to_string(k) + " refers to shape " +
