@@ -3,7 +3,8 @@
 # p = 100 kPa to 46 % axial strain at inertial number 2.7e-4 (the paper: I < 3e-4), Hertz-Mindlin contacts with the
 # full Cattaneo-Mindlin history (model jager, as the paper ran), mu 0.6, G 29 GPa, nu 0.15;
 # compacted to the paper's void ratio 0.576 by a friction search, re-equilibrated under jager with
-# Kuhn's damping (stage settle), whose law gt-triax inherits. Expect hours on 2 cores; resume by running the same command again.
+# Kuhn's damping (stage settle), whose law gt-triax inherits. Two seeds (the sweep on pack):
+# about two hours per seed on an idle 2-core machine; resume by running the same command again.
 pipeline: paper-spheres
 run_dir: runs/paper-spheres
 stages:
@@ -16,7 +17,9 @@ stages:
       diameter_min: 0.075e-3
       diameter_median: 0.165e-3
       diameter_max: 0.28e-3
-      seed: 1
+    # Two packings for the seed scatter the comparison needs (ours +- scatter beside the paper's);
+    # every stage below runs once per seed. `gt-run ... --only 'pack[seed=1]' --only ...` runs one.
+    sweep: {seed: [1, 2]}
   compact:
     program: gt-compact
     inputs: [pack]

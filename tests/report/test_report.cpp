@@ -13,6 +13,7 @@
 #include "graintrace/io/particles.hpp"
 #include "graintrace/report/document.hpp"
 #include "graintrace/report/figure.hpp"
+#include "graintrace/report/measures.hpp"
 #include "report_fixture.hpp"
 #include "triax_fixture.hpp"
 #include "xml_lite.hpp"
@@ -307,6 +308,44 @@ TEST_F(GtReport, FullReportHasEverySectionAndTheFixtureNumbers) {
   // q/p at the peak is 180 / ((280 + 100 + 100) / 3) = 1.125, at -eps11 = 1 %.
   EXPECT_TRUE(contains(read_text(scratch("full/figures/fig3a_stress_ratio.csv")), ",1.0,1.125\n"));
   EXPECT_TRUE(hidden_files(scratch("full")).empty());
+}
+
+// measures.yaml holds the numbers the tables print, under stable keys, each with the paper's
+// row it compares with (values worked out from the fixture as in the test above).
+TEST_F(GtReport, MeasuresYamlHoldsTheTablesNumbers) {
+  const auto r = run_program(
+      "gt-report -i graph.h5 -i triax.h5 -i kinematics.h5 -i compacted.h5 -i journal.h5 -o m/index.html");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const report::MeasureSet set = report::read_measures(scratch("m/measures.yaml"));
+  EXPECT_EQ(set.shape, "spheres");
+  ASSERT_EQ(set.inputs.size(), 5U);
+  EXPECT_EQ(set.inputs[0].first, "graph");
+  EXPECT_EQ(set.inputs[0].second.size(), 64U);  // SHA-256 of graph.h5
+  auto find = [&](const std::string& key) -> const report::Measure& {
+    for (const auto& m : set.measures)
+      if (m.key == key) return m;
+    ADD_FAILURE() << "no measure " << key;
+    static const report::Measure none{"", "", "", std::nan(""), ""};
+    return none;
+  };
+  EXPECT_NEAR(find("fig3.peak_friction_angle").value, std::asin(180.0 / 380.0) * 180.0 / M_PI, 1e-12);
+  EXPECT_EQ(find("fig3.peak_friction_angle").paper, "fig3.peak_friction_angle.spheres");
+  EXPECT_EQ(find("fig3.peak_strain").value, 0.01);
+  EXPECT_NEAR(find("quasi_static.max_kinetic_over_elastic").value, 0.015, 1e-15);
+  EXPECT_NEAR(find("quasi_static.mean_unbalanced_force_ratio").value, 0.01, 1e-15);
+  EXPECT_EQ(find("quasi_static.max_inertial_number").paper, "dem.inertial_number");
+  EXPECT_EQ(find("table2.contacts.creation_rate").value, 612.5);
+  EXPECT_EQ(find("table2.contacts.creation_rate").paper, "table2.spheres.creation_rate");
+  EXPECT_NEAR(find("table2.contacts.initial.mean").value, 0.0123, 1e-15);
+  EXPECT_EQ(find("table1.small.centers_t.std_xi1").value, 6.25);
+  EXPECT_EQ(find("table1.small.centers_t.std_xi1").paper, "table1.small.centers_t.spheres");
+  EXPECT_EQ(find("table1.large.roll.std_xi1").value, 15.75);
+  EXPECT_NEAR(find("fig8.fraction_at_0.01").value, 0.475, 1e-15);
+  EXPECT_EQ(find("fig9.std_chi_d1").value, 1.7);
+  EXPECT_EQ(find("fig9.std_chi_d8").value, 0.45);
+  EXPECT_EQ(find("fig10.rho_at_0.001").value, 0.55);
+  // Spheres: no separate neighbour rows (they equal the contacts').
+  for (const auto& m : set.measures) EXPECT_EQ(m.key.rfind("table2.neighbours.", 0), std::string::npos) << m.key;
 }
 
 TEST_F(GtReport, MissingJournalIsNamed) {

@@ -284,23 +284,25 @@ Params Params::resolve(const ParamTable& table, const YAML::Node& given, const s
   return params;
 }
 
-Params Params::resolve_file(const ParamTable& table, const std::string& path,
-                            const std::vector<std::string>& overrides) {
-  if (path.empty()) return resolve(table, YAML::Node(), "defaults", overrides);
+YAML::Node load_yaml_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw bad_input(path + ": cannot be read");
   std::stringstream text;
   text << in.rdbuf();
   const std::string content = text.str();
   if (content.find('\0') != std::string::npos) throw bad_input(path + ": is binary, expected YAML text");
-  YAML::Node root;
   try {
-    root = YAML::Load(content);
+    return YAML::Load(content);
   } catch (const YAML::Exception& e) {
     throw bad_input(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                     ": malformed YAML: " + e.msg);
   }
-  return resolve(table, root, path, overrides);
+}
+
+Params Params::resolve_file(const ParamTable& table, const std::string& path,
+                            const std::vector<std::string>& overrides) {
+  if (path.empty()) return resolve(table, YAML::Node(), "defaults", overrides);
+  return resolve(table, load_yaml_file(path), path, overrides);
 }
 
 const ParamValue& Params::at(const std::string& name) const {

@@ -165,6 +165,9 @@ class Builder {
     doc_.sections.back().collapsed = true;
     out.document = std::move(doc_);
     out.figures = std::move(figures_);
+    out.measures.shape = shape_kind();
+    for (const auto& role : order_) out.measures.inputs.emplace_back(role, inputs_.at(role).sha256);
+    out.measures.measures = std::move(measures_);
     return out;
   }
 
@@ -203,6 +206,12 @@ class Builder {
   Section& section(const std::string& anchor, const std::string& title) {
     doc_.sections.push_back({anchor, title, {}});
     return doc_.sections.back();
+  }
+
+  // A number of the report under a stable key (measures.yaml), with the paper's row it
+  // compares with ("" none). Recorded where the tables compute it, so both say the same.
+  void measure(std::string key, std::string label, std::string unit, double value, std::string paper_id = "") {
+    measures_.push_back({std::move(key), std::move(label), std::move(unit), value, std::move(paper_id)});
   }
 
   void figure(Section& s, FigureSpec spec, const std::string& caption) {
@@ -445,6 +454,13 @@ class Builder {
       return;
     }
     const QuasiStatic q = quasi_static(series, options_.strain_window);
+    measure("quasi_static.max_inertial_number", "max inertial number I", "1", q.inertial_number.value, "dem.inertial_number");
+    measure("quasi_static.max_kinetic_over_elastic", "max kinetic / elastic energy", "1", q.kinetic_over_elastic.value,
+            "dem.kinetic_over_elastic");
+    measure("quasi_static.max_kinetic_over_friction_work", "max kinetic energy / frictional work per strain window", "1",
+            q.kinetic_over_friction_window.value, "dem.kinetic_over_friction_work_1pct");
+    measure("quasi_static.mean_unbalanced_force_ratio", "mean unbalanced-force ratio", "1", q.unbalanced_mean,
+            "dem.unbalanced_force_ratio");
     auto verdict = [](double ours, std::string_view id) {
       if (std::isnan(ours)) return std::string("—");
       return ours < pv(id).value ? std::string("yes") : std::string("NO");
@@ -522,6 +538,15 @@ class Builder {
     }
     const PeakFriction peak = peak_friction(series);
     const std::string shape = shape_kind();
+    const std::string column = shape == "clusters" ? "clusters" : "spheres";
+    measure("scene.void_ratio_start", "void ratio at the start of loading", "1", series.void_ratio.front(),
+            "scene.void_ratio." + column);
+    measure("fig3.peak_friction_angle", "peak friction angle φ", "deg", peak.angle_deg,
+            "fig3.peak_friction_angle." + column);
+    measure("fig3.peak_strain", "−ε11 at the peak", "1", peak.axial);
+    measure("fig3.stress_ratio_end", "q/p at the end of loading", "1",
+            series.pressure.back() != 0 ? series.deviator_stress.back() / series.pressure.back() : k_nan);
+    measure("fig3.strain_end", "−ε11 at the end of loading", "1", series.axial(series.size() - 1));
     Table t{"Peak friction angle φ = asin((σ1 − σ3)/(σ1 + σ3)), principal stresses of /series/stress",
             {"quantity", "ours (" + shape + ")", "paper: spheres", "paper: sphere-clusters"},
             {},
@@ -603,6 +628,10 @@ class Builder {
         const std::size_t m = static_cast<std::size_t>(it - motions.begin());
         const std::string key = "table1." + group + "." + r.motion;
         const bool in_paper = std::string(r.motion) != "measured_migration_p";
+        const std::string column = shape_kind() == "clusters" ? ".clusters" : ".spheres";
+        measure(key + ".std_xi1", group + " strains: std ξ1 of " + r.label, "1", have ? std2[2 * m] : k_nan,
+                in_paper ? key + column : "");
+        measure(key + ".vector_std", group + " strains: vector std of " + r.label, "1", have ? vstd[m] : k_nan);
         t.rows.push_back({range, r.label, r.equation, have ? format_number(std2[2 * m], 3) : "n/a",
                           have ? format_number(std2[2 * m + 1], 3) : "n/a", have ? format_number(vstd[m], 3) : "n/a",
                           have ? format_number(mean[2 * m], 3) : "n/a", in_paper ? paper_text(key + ".spheres") : "—",
@@ -820,7 +849,15 @@ class Builder {
             {},
             {false, false, false, true, true, true},
             ""};
+    // Spheres: neighbours and contacts are the same, and the paper's sphere column compares.
+    const bool clusters = shape_kind() == "clusters";
+    auto record = [&](const std::string& label, const std::string& key, double c, double n) {
+      measure("table2.contacts." + key, clusters ? "contacts, " + label : label, "1", c,
+              clusters ? "table2.contacts." + key : "table2.spheres." + key);
+      if (clusters) measure("table2.neighbours." + key, "neighbours, " + label, "1", n, "table2.neighbours." + key);
+    };
     auto row = [&](const std::string& label, const std::string& group, const std::string& attr, const std::string& key) {
+      record(label, key, contacts.open_group(group).real_attribute(attr), neighbours.open_group(group).real_attribute(attr));
       const std::string ours_c = format_number(contacts.open_group(group).real_attribute(attr), 3);
       const std::string ours_n = format_number(neighbours.open_group(group).real_attribute(attr), 3);
       t.rows.push_back({label, ours_c, ours_n, paper_text("table2.spheres." + key), paper_text("table2.neighbours." + key),
@@ -830,6 +867,9 @@ class Builder {
     row("initial contacts: median longevity", "initial", "median", "initial.median");
     row("subsequent contacts: mean longevity", "subsequent", "mean", "subsequent.mean");
     row("subsequent contacts: median longevity", "subsequent", "median", "subsequent.median");
+    record("creation rate", "creation_rate", contacts.real_attribute("creation_rate"), neighbours.real_attribute("creation_rate"));
+    record("separation rate", "separation_rate", contacts.real_attribute("separation_rate"),
+           neighbours.real_attribute("separation_rate"));
     t.rows.push_back({"creation rate", format_number(contacts.real_attribute("creation_rate"), 4),
                       format_number(neighbours.real_attribute("creation_rate"), 4), paper_text("table2.spheres.creation_rate"),
                       paper_text("table2.neighbours.creation_rate"), paper_text("table2.contacts.creation_rate")});
@@ -886,10 +926,14 @@ class Builder {
       const std::string kept = std::isfinite(persisted[k]) ? format_count(std::llround(persisted[k])) : "— (past the end)";
       t.rows.push_back({format_number(elapsed[k], 3), kept, format_percent(fraction[k], 3), paper});
     }
+    const bool spheres = shape_kind() != "clusters";
     for (double at : {0.01, 0.1}) {
+      const std::string id = at == 0.01 ? "fig8.fraction_at_0.01.spheres" : "fig8.fraction_at_0.1.spheres";
+      measure(at == 0.01 ? "fig8.fraction_at_0.01" : "fig8.fraction_at_0.1",
+              "fraction still strong after Δε11 = " + format_number(at, 2), "1", interpolate_log(elapsed, fraction, at),
+              spheres ? id : "");
       const bool listed = std::any_of(elapsed.begin(), elapsed.end(), [&](double e) { return std::abs(e - at) < 1e-12; });
       if (listed) continue;
-      const std::string id = at == 0.01 ? "fig8.fraction_at_0.01.spheres" : "fig8.fraction_at_0.1.spheres";
       t.rows.push_back({format_number(at, 3) + " (interpolated in log Δε)", "—",
                         format_percent(interpolate_log(elapsed, fraction, at), 3), format_percent(pv(id).value, 3)});
     }
@@ -937,6 +981,13 @@ class Builder {
             {false, false, false, false, false, false, true, true},
             ""};
     const auto c1 = column_of(1), c8 = column_of(8);
+    {
+      const bool clusters = shape_kind() == "clusters";
+      measure("fig9.std_chi_d1", "std χ at distance 1, first snapshot", "1", c1 ? std_chi[*c1] : k_nan,
+              clusters ? "fig9.std_chi_d1.clusters" : "fig9.std_chi_d1.spheres");
+      measure("fig9.std_chi_d8", "std χ at distance 8, first snapshot", "1", c8 ? std_chi[*c8] : k_nan,
+              clusters ? "" : "fig9.std_chi_d8.spheres");
+    }
     // A value at a distance the cell is too small for (graph.yaml: cell_limited) is marked.
     auto std_at = [&](std::size_t r, std::optional<std::size_t> c) -> std::string {
       if (!c) return "—";
@@ -1011,7 +1062,14 @@ class Builder {
             {},
             {false, false, false, false, true},
             "The paper's reference is −ε11 = " + format_percent(pv("fig10.reference_strain").value, 2) + "."};
+    bool first_large = true;
     for (std::size_t k = 0; k < elapsed.size(); ++k) {
+      if (std::abs(elapsed[k] - 0.001) < 1e-9)
+        measure("fig10.rho_at_0.001", "Spearman ρ of dominant chains after Δε11 = 0.1 %", "1", rho[k], "fig10.rho_at_0.001");
+      else if (elapsed[k] >= 0.01 && first_large)
+        measure("fig10.rho_at_0.01", "Spearman ρ of dominant chains after Δε11 = " + format_percent(elapsed[k], 3), "1",
+                rho[k], "fig10.rho_at_0.01");
+      if (elapsed[k] >= 0.01) first_large = false;
       std::string paper = "—";
       if (std::abs(elapsed[k] - 0.001) < 1e-9) paper = paper_text("fig10.rho_at_0.001");
       else if (elapsed[k] >= 0.01) paper = paper_text("fig10.rho_at_0.01");
@@ -1044,6 +1102,7 @@ class Builder {
   std::vector<std::string> order_;
   Document doc_;
   std::vector<FigureSpec> figures_;
+  std::vector<Measure> measures_;
 };
 
 }  // namespace
@@ -1093,6 +1152,7 @@ void write_report(const std::vector<std::filesystem::path>& inputs, const std::f
   std::filesystem::path markdown = index_html;
   markdown.replace_extension(".md");
   out.write_text(markdown.filename().string(), report.document.markdown());
+  out.write_text("measures.yaml", measures_yaml(report.measures));
   out.write_text(index_html.filename().string(), report.document.html());
   out.commit(index_html.filename().string());
 }

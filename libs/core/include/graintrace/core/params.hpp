@@ -131,6 +131,9 @@ class Params {
 [[nodiscard]] std::string format_real(double value);
 /// YAML text of a value in canonical form ("0.6", "[1, 2]", "\"text\"").
 [[nodiscard]] std::string format_param(const ParamValue& value);
+/// The YAML document in the text file `path`; bad_input "path: cannot be read", "path: is
+/// binary, expected YAML text" or "path:line:column: malformed YAML: ..." otherwise.
+[[nodiscard]] YAML::Node load_yaml_file(const std::string& path);
 /// "file:line:column" of a YAML node (1-based), or just the file when the node has no mark.
 [[nodiscard]] std::string yaml_where(const std::string& file, const YAML::Node& node);
 

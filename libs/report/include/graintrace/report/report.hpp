@@ -11,6 +11,7 @@
 #include "graintrace/core/app.hpp"
 #include "graintrace/report/document.hpp"
 #include "graintrace/report/figure.hpp"
+#include "graintrace/report/measures.hpp"
 
 namespace graintrace::report {
 
@@ -20,17 +21,20 @@ struct ReportOptions {
   std::size_t max_curves = 8;       ///< most snapshot pairs drawn per figure (spread evenly)
 };
 
-/// The report before it is written: the document and the figures it refers to.
+/// The report before it is written: the document, the figures it refers to and its numbers
+/// under stable keys (measures.yaml).
 struct BuiltReport {
   Document document;
   std::vector<FigureSpec> figures;
+  MeasureSet measures;
 };
 
 /// Reads the inputs (any order, at most one per kind) and builds the report.
 [[nodiscard]] BuiltReport build_report(const std::vector<std::filesystem::path>& inputs, const ReportOptions& options,
                                        const Provenance& provenance);
 
-/// Builds and writes the report folder of `index_html` (its Markdown twin beside it).
+/// Builds and writes the report folder of `index_html` (its Markdown twin and measures.yaml
+/// beside it).
 void write_report(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& index_html,
                   const ReportOptions& options, const Provenance& provenance);
 

@@ -1,0 +1,24 @@
+# measures.yaml, written by gt-report beside index.html and read by gt-compare: the numbers
+# of one report under stable keys, so that runs (seeds, sweep branches) can be set side by
+# side. A YAML text file, not HDF5; read_measures (libs/report/measures.hpp) checks it.
+schema: graintrace.measures
+version: 1
+description: >
+  Top-level keys: schema (graintrace.measures), version (1), shape ("spheres", "clusters" or
+  "" when the report had no triax or state file), inputs (mapping role -> SHA-256 of the
+  report's input files: triax, journal, kinematics, graph, compacted) and measures, a list of
+  mappings {key, value, unit, paper, label}. key is stable across versions of gt-report and
+  unique in a file; value is a float64 written with 17 significant digits (.nan where the
+  inputs could not give it); unit is "1" (dimensionless), "deg" or "Pa"; paper is the id of
+  the paper's row in libs/report/include/graintrace/report/paper_reference.hpp the value
+  compares with ("" none; for spheres the paper's sphere column, for clusters its cluster
+  column); label says what it is. The measures are those of the report's tables:
+  quasi_static.* (the four bounds of DEM Methods), scene.void_ratio_start, fig3.* (peak
+  friction angle, its strain, q/p and -eps11 at the end), table1.{small,large}.<motion>.
+  {std_xi1,vector_std}, table2.contacts.* (and table2.neighbours.* for clusters: initial /
+  subsequent mean and median longevity, creation_rate, separation_rate), fig8.fraction_at_0.01
+  and fig8.fraction_at_0.1 (interpolated in log elapsed strain), fig9.std_chi_d1 and
+  fig9.std_chi_d8 (first snapshot), fig10.rho_at_0.001 and fig10.rho_at_0.01 (the first
+  elapsed strain >= 1 %). A section the inputs could not fill contributes no key.
+history:
+  1: first version

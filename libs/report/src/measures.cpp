@@ -1,0 +1,197 @@
+#include "graintrace/report/measures.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "graintrace/core/error.hpp"
+#include "graintrace/core/params.hpp"
+#include "graintrace/report/paper_reference.hpp"
+
+namespace graintrace::report {
+namespace {
+
+constexpr const char* k_schema = "graintrace.measures";
+constexpr int k_version = 1;
+constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
+
+bool known_paper_id(const std::string& id) {
+  for (const auto& v : paper::k_values)
+    if (v.id == id) return true;
+  return false;
+}
+
+std::string paper_cell(const paper::Value& v) {
+  const std::string relation = v.relation == "=" ? "" : (v.relation == "<" ? "< " : "~ ");
+  return relation + format_number(v.value, 4);
+}
+
+}  // namespace
+
+std::string measures_yaml(const MeasureSet& set) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap << YAML::Key << "schema" << YAML::Value << k_schema << YAML::Key << "version" << YAML::Value
+      << k_version << YAML::Key << "shape" << YAML::Value << set.shape << YAML::Key << "inputs" << YAML::Value
+      << YAML::BeginMap;
+  for (const auto& [role, sha] : set.inputs) out << YAML::Key << role << YAML::Value << sha;
+  out << YAML::EndMap << YAML::Key << "measures" << YAML::Value << YAML::BeginSeq;
+  for (const auto& m : set.measures) {
+    out << YAML::BeginMap << YAML::Key << "key" << YAML::Value << m.key << YAML::Key << "value" << YAML::Value;
+    if (std::isnan(m.value)) out << ".nan";
+    else if (std::isinf(m.value)) out << (m.value > 0 ? ".inf" : "-.inf");
+    else out << m.value;
+    out << YAML::Key << "unit" << YAML::Value << m.unit << YAML::Key << "paper" << YAML::Value << m.paper << YAML::Key
+        << "label" << YAML::Value << m.label << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+MeasureSet read_measures(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const YAML::Node root = load_yaml_file(file);
+  auto fail = [&](const YAML::Node& node, const std::string& what) { throw bad_input(yaml_where(file, node) + ": " + what); };
+  if (!root.IsMap()) fail(root, "expected a mapping (a measures.yaml written by gt-report)");
+  static const std::set<std::string> top = {"schema", "version", "shape", "inputs", "measures"};
+  for (const auto& item : root)
+    if (top.count(item.first.Scalar()) == 0) fail(item.first, "unknown key '" + item.first.Scalar() + "'");
+  for (const char* key : {"schema", "version", "measures"})
+    if (!root[key]) fail(root, "key '" + std::string(key) + "' is missing");
+  if (!root["schema"].IsScalar() || root["schema"].Scalar() != k_schema)
+    fail(root["schema"], "key 'schema': expected " + std::string(k_schema) + ", found '" +
+                             (root["schema"].IsScalar() ? root["schema"].Scalar() : std::string("<not a scalar>")) + "'");
+  if (!root["version"].IsScalar() || root["version"].Scalar() != std::to_string(k_version))
+    fail(root["version"], "key 'version': expected " + std::to_string(k_version));
+  MeasureSet set;
+  set.source = file;
+  if (root["shape"]) {
+    if (!root["shape"].IsScalar()) fail(root["shape"], "key 'shape': expected a string");
+    set.shape = root["shape"].Scalar();
+  }
+  if (root["inputs"]) {
+    if (!root["inputs"].IsMap()) fail(root["inputs"], "key 'inputs': expected a mapping role -> SHA-256");
+    for (const auto& item : root["inputs"]) {
+      if (!item.second.IsScalar()) fail(item.second, "key 'inputs." + item.first.Scalar() + "': expected a string");
+      set.inputs.emplace_back(item.first.Scalar(), item.second.Scalar());
+    }
+  }
+  const YAML::Node list = root["measures"];
+  if (!list.IsSequence()) fail(list, "key 'measures': expected a list");
+  std::set<std::string> seen;
+  static const std::set<std::string> fields = {"key", "value", "unit", "paper", "label"};
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const YAML::Node m = list[k];
+    const std::string where = "measures[" + std::to_string(k) + "]";
+    if (!m.IsMap()) fail(m, "key '" + where + "': expected a mapping");
+    for (const auto& item : m)
+      if (fields.count(item.first.Scalar()) == 0) fail(item.first, "key '" + where + "." + item.first.Scalar() + "': unknown");
+    for (const char* f : {"key", "value"})
+      if (!m[f] || !m[f].IsScalar()) fail(m, "key '" + where + "." + f + "': missing or not a scalar");
+    Measure out{m["key"].Scalar(), m["label"] ? m["label"].Scalar() : "", m["unit"] ? m["unit"].Scalar() : "1", k_nan,
+                m["paper"] ? m["paper"].Scalar() : ""};
+    if (!seen.insert(out.key).second) fail(m["key"], "key '" + where + ".key': '" + out.key + "' is listed twice");
+    const std::string text = m["value"].Scalar();
+    if (text == ".nan" || text == ".NaN") {
+      out.value = k_nan;
+    } else {
+      try {
+        out.value = m["value"].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(m["value"], "key '" + where + ".value': expected a number, found '" + text + "'");
+      }
+    }
+    if (!out.paper.empty() && !known_paper_id(out.paper))
+      fail(m["paper"], "key '" + where + ".paper': '" + out.paper + "' is not a row of the paper's values (paper_reference.hpp)");
+    set.measures.push_back(std::move(out));
+  }
+  return set;
+}
+
+Document compare_document(const std::vector<MeasureSet>& sets, const std::vector<std::string>& labels,
+                          const std::string& version) {
+  if (sets.empty()) throw bad_input("gt-compare needs at least one measures.yaml (-i)");
+  Document doc;
+  doc.title = "graintrace comparison of " + std::to_string(sets.size()) + " runs";
+  std::string from;
+  for (std::size_t k = 0; k < sets.size(); ++k) from += (k ? ", " : "") + labels[k] + " (" + sets[k].source + ")";
+  doc.subtitle = "Written by gt-compare " + version + " from " + from +
+                 ". Mean and scatter (sample standard deviation, n − 1) are over the runs that give a finite value; the "
+                 "paper's values (shaded) are typed in once, in libs/report/paper_reference.hpp.";
+  // Keys in the order the first set that has them lists them.
+  std::vector<std::string> keys;
+  std::map<std::string, const Measure*> first;
+  std::vector<std::map<std::string, const Measure*>> index(sets.size());
+  for (std::size_t s = 0; s < sets.size(); ++s)
+    for (const auto& m : sets[s].measures) {
+      index[s][m.key] = &m;
+      if (first.emplace(m.key, &m).second) keys.push_back(m.key);
+    }
+  std::set<std::string> shapes;
+  for (const auto& s : sets) shapes.insert(s.shape);
+  Table t{"Each run's value, their mean and scatter, and the paper's", {"measure", "key", "unit"}, {}, {false, false, false}, ""};
+  for (const auto& label : labels) {
+    t.header.push_back(label);
+    t.paper_columns.push_back(false);
+  }
+  for (const char* h : {"n", "mean", "scatter (std)", "paper", "mean / paper", "paper's bound met by every run"}) {
+    t.header.push_back(h);
+    t.paper_columns.push_back(std::string(h) == "paper");
+  }
+  for (const auto& key : keys) {
+    const Measure& m = *first.at(key);
+    std::vector<std::string> row = {m.label, key, m.unit};
+    std::vector<double> finite;
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+      const auto it = index[s].find(key);
+      if (it == index[s].end()) {
+        row.push_back("—");
+        continue;
+      }
+      row.push_back(format_number(it->second->value, 4));
+      if (std::isfinite(it->second->value)) finite.push_back(it->second->value);
+    }
+    double mean = k_nan, scatter = k_nan;
+    if (!finite.empty()) {
+      mean = 0;
+      for (double v : finite) mean += v;
+      mean /= static_cast<double>(finite.size());
+    }
+    if (finite.size() >= 2) {
+      double ss = 0;
+      for (double v : finite) ss += (v - mean) * (v - mean);
+      scatter = std::sqrt(ss / static_cast<double>(finite.size() - 1));
+    }
+    row.push_back(std::to_string(finite.size()));
+    row.push_back(format_number(mean, 4));
+    row.push_back(finite.size() >= 2 ? format_number(scatter, 3) : finite.empty() ? "—" : "— (one run)");
+    if (m.paper.empty()) {
+      row.insert(row.end(), {"—", "—", "—"});
+    } else {
+      const paper::Value& p = paper::value(m.paper);
+      row.push_back(paper_cell(p));
+      row.push_back(p.relation == "<" || p.value == 0 ? "—" : format_number(mean / p.value, 3));
+      if (p.relation == "<") {
+        bool all = !finite.empty() && finite.size() == sets.size();
+        for (double v : finite) all = all && v < p.value;
+        row.push_back(all ? "yes" : "NO");
+      } else {
+        row.push_back("—");
+      }
+    }
+    t.rows.push_back(std::move(row));
+  }
+  if (shapes.size() > 1)
+    t.note = "The runs are of different shapes; the paper column is that of the first run giving each measure.";
+  doc.sections.push_back({"comparison", "Measures side by side", {std::move(t)}});
+  Table inputs{"What each run's report was computed from (measures.yaml inputs)", {"run", "shape", "role", "SHA-256"}, {}, {}, ""};
+  for (std::size_t s = 0; s < sets.size(); ++s)
+    for (const auto& [role, sha] : sets[s].inputs) inputs.rows.push_back({labels[s], sets[s].shape, role, sha});
+  doc.sections.push_back({"inputs", "Inputs", {std::move(inputs)}, true});
+  return doc;
+}
+
+}  // namespace graintrace::report
