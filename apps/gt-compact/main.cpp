@@ -64,9 +64,13 @@ struct CompactionSearch {
     for (std::size_t k = 1; k < settled.size(); ++k) steps += static_cast<double>(settled[k].second);
     steps /= lowerings;
     const double more = std::max(1.0, std::round((void_ratio - target - tolerance) / std::max(per_lowering, 1e-12)));
-    out.steps_after = more * steps;
-    out.note = fmt::format("about {:.0f} more friction stage(s) of {:.3g} steps (e falls {:.2g} per lowering)", more,
-                           steps, per_lowering);
+    // A forecast, not an ETA: a lowering can reach the target part-way through its stage (the
+    // paper scene's last one collapsed to it at a quarter of the forecast: ETA 75 s for 17 s).
+    out.steps_after = std::nullopt;
+    out.note = fmt::format(
+        "about {:.0f} more friction stage(s) of {:.3g} steps unless this one reaches e {:.4f} (e falls {:.2g} "
+        "per lowering)",
+        more, steps, target, per_lowering);
     return out;
   }
 };
@@ -153,6 +157,7 @@ int main(int argc, char** argv) {
         search.used_friction = records.real_attribute("used_friction");
         search.changed_at = records.integer_attribute("friction_changed_at");
       });
+    const std::int64_t resumed_step = system.step;  // the timing counts this process's steps only
     auto maybe_checkpoint = [&] {
       if (checkpoints.due())
         checkpoints.write(simulation, 0, [&](const io::Group& records) {
@@ -294,6 +299,6 @@ int main(int argc, char** argv) {
                                group.set_attribute("coordination_no_rattlers", d.coordination_no_rattlers);
                              });
     checkpoints.remove();
-    stages::log_timing(simulation, system.particles.size(), system.step - first_step, wall);
+    stages::log_timing(simulation, system.particles.size(), system.step - resumed_step, wall);
   });
 }

@@ -237,29 +237,8 @@ int main(int argc, char** argv) {
   spec.min_inputs = 1;
   spec.max_inputs = 1;
   stages::declare_engine_params(spec.params);
-  spec.params.real("target_pressure", 100.0e3, "Pa", "mean stress held (paper: 100 kPa)", Range::positive(1e9))
-      .real("inertial_number", 2.7e-4, "1",
-            "target I = gamma_dot sqrt(m/(p d)) with d = D50, gamma_dot taken as 1.5 |eps_dot_11| (as gt-triax)",
-            Range::positive(1))
-      .real("axial_strain_rate", 0.0, "s-1", "|L11| given directly (0: from inertial_number)", Range::non_negative(1e3))
-      .real("final_strain", 0.46, "1", "stop at this -eps11", Range::open(0, 1))
-      .real("relaxation_time", 2.0e-6, "s", "lateral servo: time over which the p error is removed", Range::positive())
-      .real("max_lateral_rate", 100.0, "s-1", "lateral servo: bound on the feedback part of L22 = L33", Range::positive())
-      .real("bound_inertial_number", 3.0e-4, "1", "quasi-static check: max I (paper: < 3e-4)", Range::positive())
-      .real("bound_kinetic_over_elastic", 0.03, "1", "quasi-static check: max kinetic / elastic energy", Range::positive())
-      .real("bound_kinetic_over_friction_work", 0.003, "1",
-            "quasi-static check: max kinetic energy / frictional work per strain_window", Range::positive())
-      .real("bound_unbalanced_force_ratio", 0.02, "1", "quasi-static check: mean unbalanced / mean contact force",
-            Range::positive())
-      .real("strain_window", 0.01, "1", "quasi-static check: the axial strain window of the friction-work bound",
-            Range::positive(1))
-      .integer("series_interval", 1000, "", "steps between diagnostics rows (LAMMPS thermo)", Range::closed(1, k_inf))
-      .real_list("snapshot_strains",
-                 {0.0, 2.5e-5, 5.0e-5, 7.5e-5, 0.01, 0.02, 0.04, 0.06, 0.061, 0.07, 0.1, 0.2, 0.3, 0.4}, "1",
-                 "-eps11 at which snapshot pairs are taken (as gt-triax)", Range::non_negative(1))
-      .real("snapshot_increment", 1.0e-5, "1", "-eps11 between the two snapshots of a pair", Range::positive(1))
-      .integer("max_steps", 100000000, "", "refuse (exit 2) a loading that needs more steps than this",
-               Range::closed(1, k_inf))
+  stages::declare_triaxial_loading_params(spec.params);
+  spec.params
       .integer("ranks", 1, "", "MPI ranks of the LAMMPS job (mpirun -np ranks lmp)", Range::closed(1, 65536))
       .string("lammps", "lmp", "LAMMPS program: a path, or a name looked up on PATH (Debian package lammps: lmp)")
       .string("mpirun", "mpirun", "MPI launcher: a path, or a name looked up on PATH (Debian package openmpi-bin)")
@@ -696,6 +675,14 @@ int main(int argc, char** argv) {
       }
     }
     std::stable_sort(events.begin(), events.end(), [](const Event& x, const Event& y) { return x.step < y.step; });
+    // Through the journal gt-triax keeps (counts per particle, /journal/initial with its strong
+    // flags); no strong/weak crossings (interval 0): pair/tracker records none.
+    stages::Journal journal(initial, initial.cell.lattice(), params.real("strong_force_ratio"), 0);
+    for (const auto& ev : events) {
+      const dem::ContactEvent e{ev.kind == 0 ? dem::ContactEventKind::created : dem::ContactEventKind::broken,
+                                ev.step + initial.step, 0.0, ev.a, ev.b, 0.0, geom::Vec3::Zero()};
+      journal.record({&e, 1}, -schedule.axial[static_cast<std::size_t>(std::min(ev.step, steps))], 0.0);
+    }
     const std::size_t final_contacts = dem::contact_records(final_state).size();
     if (censored != final_contacts)
       spdlog::warn("fix pair/tracker: {} contacts still touching at the end, the final state has {}", censored,
@@ -759,55 +746,7 @@ int main(int argc, char** argv) {
         g.write("sliding_fraction", sl, {t}, "1");
         g.write("servo_work", sw, {t}, "J");
       }
-      {
-        const io::Group j = root.create_group("journal");
-        j.set_attribute("strong_check_interval", std::int64_t{0});
-        std::map<std::int64_t, std::int32_t> contacts_of;
-        for (const auto& c : initial_contacts) {
-          ++contacts_of[c.first_id];
-          ++contacts_of[c.second_id];
-        }
-        const hsize_t n = events.size();
-        std::vector<std::int64_t> step, pid;
-        std::vector<double> strain, force(n, 0.0), mean(n, 0.0);
-        std::vector<std::uint8_t> kind;
-        std::vector<std::int32_t> count;
-        for (const auto& ev : events) {
-          const std::int32_t d = ev.kind == 0 ? 1 : -1;
-          contacts_of[ev.a] += d;
-          contacts_of[ev.b] += d;
-          step.push_back(ev.step + initial.step);
-          strain.push_back(-schedule.axial[static_cast<std::size_t>(std::min(ev.step, steps))]);
-          kind.push_back(ev.kind);
-          pid.insert(pid.end(), {ev.a, ev.b});
-          count.insert(count.end(), {contacts_of[ev.a], contacts_of[ev.b]});
-        }
-        j.write("step", step, {n}, "");
-        j.write("strain", strain, {n}, "1");
-        j.write("kind", kind, {n}, "");
-        j.write("particle_id", pid, {n, 2}, "");
-        j.write("sub_sphere", std::vector<std::int32_t>(2 * n, 0), {n, 2}, "");
-        j.write("normal_force", force, {n}, "N");
-        j.write("mean_normal_force", mean, {n}, "N");
-        j.write("contact_count", count, {n, 2}, "");
-        const io::Group init = j.create_group("initial");
-        const hsize_t m = initial_contacts.size();
-        double mean_force = 0;
-        for (const auto& c : initial_contacts) mean_force += c.normal_force;
-        mean_force /= std::max<double>(1.0, static_cast<double>(m));
-        std::vector<std::int64_t> ipid;
-        std::vector<double> iforce;
-        std::vector<std::uint8_t> strong;
-        for (const auto& c : initial_contacts) {
-          ipid.insert(ipid.end(), {c.first_id, c.second_id});
-          iforce.push_back(c.normal_force);
-          strong.push_back(c.normal_force > params.real("strong_force_ratio") * mean_force ? 1 : 0);
-        }
-        init.write("particle_id", ipid, {m, 2}, "");
-        init.write("sub_sphere", std::vector<std::int32_t>(2 * m, 0), {m, 2}, "");
-        init.write("normal_force", iforce, {m}, "N");
-        init.write("strong", strong, {m}, "");
-      }
+      journal.write(root);
       snapshots.write(root);
       (void)report::write_quasi_static(root, params, std::sqrt(error_square / static_cast<double>(rows.size())), error_max,
                          rows.back().servo_work);

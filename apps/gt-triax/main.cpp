@@ -83,17 +83,8 @@ int main(int argc, char** argv) {
   spec.min_inputs = 1;
   spec.max_inputs = 1;
   stages::declare_engine_params(spec.params);
+  stages::declare_triaxial_loading_params(spec.params);
   spec.params.string("mode", "triaxial", "triaxial: constant-p compression; fixed: hold the cell for `steps` steps")
-      .real("target_pressure", 100.0e3, "Pa", "mean stress held (paper: 100 kPa)", Range::positive(1e9))
-      .real("inertial_number", 2.7e-4, "1",
-            "target I = gamma_dot sqrt(m/(p d)) with d = D50, gamma_dot taken as 1.5 |eps_dot_11| (paper: < 3e-4; "
-            "aimed 10 % below it because dilatancy widens |L11 - L33| beyond 1.5 |L11| and p flickers: a run aimed "
-            "at 3e-4 peaked at 3.09e-4)",
-            Range::positive(1))
-      .real("axial_strain_rate", 0.0, "s-1", "|L11| given directly (0: from inertial_number)", Range::non_negative(1e3))
-      .real("final_strain", 0.46, "1", "stop at this -eps11 (paper: about 0.46)", Range::open(0, 1))
-      .real("relaxation_time", 2.0e-6, "s", "servo: time over which the p error is removed", Range::positive())
-      .real("max_lateral_rate", 100.0, "s-1", "servo: bound on the feedback part of L22 = L33", Range::positive())
       .real("servo_filter_time", 1.0e-6, "s",
             "servo: low-pass time constant of the stress it acts on (half relaxation_time: the servo cannot act on "
             "faster flicker anyway; 0: none)",
@@ -102,32 +93,12 @@ int main(int argc, char** argv) {
             "servo: integral time constant that learns the dilatancy rate (10 x relaxation_time keeps the loop's damping "
             "ratio above 0.7, dem/servo.hpp; 0: proportional only)",
             Range::non_negative())
-      .real("bound_inertial_number", 3.0e-4, "1", "quasi-static check: max I (paper: < 3e-4)", Range::positive())
-      .real("bound_kinetic_over_elastic", 0.03, "1", "quasi-static check: max kinetic / elastic energy (paper: < 3 %)",
-            Range::positive())
-      .real("bound_kinetic_over_friction_work", 0.003, "1",
-            "quasi-static check: max kinetic energy / frictional work per strain_window (paper: < 0.3 % per 1 %)",
-            Range::positive())
-      .real("bound_unbalanced_force_ratio", 0.02, "1",
-            "quasi-static check: mean unbalanced force / mean contact force (paper: < 2 %)", Range::positive())
-      .real("strain_window", 0.01, "1", "quasi-static check: the axial strain window of the friction-work bound",
-            Range::positive(1))
-      .integer("series_interval", 1000, "", "steps between diagnostics rows", Range::closed(1, k_inf))
       .integer("strong_check_interval", 100, "", "steps between checks for strong/weak crossings (1: every step)",
                Range::closed(1, k_inf))
-      .real_list("snapshot_strains",
-                 {0.0, 2.5e-5, 5.0e-5, 7.5e-5, 0.01, 0.02, 0.04, 0.06, 0.061, 0.07, 0.1, 0.2, 0.3, 0.4}, "1",
-                 "-eps11 at which snapshot pairs are taken (paper: small strains after the first increment and below "
-                 "0.01 %, Fig. 7 at 0.0025 %; large from 1 % to 40 %; 0 and 6 % for chi; 6 % + 0.1 % and + 1 % for "
-                 "Fig. 10)",
-                 Range::non_negative(1))
-      .real("snapshot_increment", 1.0e-5, "1", "-eps11 between the two snapshots of a pair", Range::positive(1))
       .real_list("track_window", {0.01, 0.011}, "1", "-eps11 [begin, end]: contacts created in it are tracked", Range::non_negative(1))
       .integer("track_count", 20, "", "contact tracks kept: the longest-lived of those created in the window (0: off)",
                Range::non_negative())
-      .integer("track_interval", 100, "", "steps between contact track samples", Range::closed(1, k_inf))
-      .integer("max_steps", 100000000, "", "refuse (exit 2) a loading estimated to need more steps than this",
-               Range::closed(1, k_inf));
+      .integer("track_interval", 100, "", "steps between contact track samples", Range::closed(1, k_inf));
   return run_app(argc, argv, spec, [](AppContext& context) {
     const auto start = std::chrono::steady_clock::now();
     const Params& params = context.params;
@@ -191,6 +162,7 @@ int main(int argc, char** argv) {
                                 params.integer("max_steps"),
                                 fmt::format("the loading to -eps11 = {} at {:.4g} s-1 with time step {:.4g} s", final_strain,
                                             rate, simulation.time_step()));
+    if (mode == "triaxial") stages::check_cell_for_strain(simulation, system, final_strain);
     spdlog::info("{} particles, D50 {:.4g} m, axial rate {:.4g} s-1, dt {:.4g} s: about {:.3g} steps to -eps11 = {}",
                  system.particles.size(), d50, rate, simulation.time_step(), expected_steps, final_strain);
 
@@ -304,7 +276,7 @@ int main(int argc, char** argv) {
     spdlog::info("reached -eps11 {:.4f}: p {:.5g} Pa, q/p {:.4f}, void ratio {:.4f}; {} journal events, {} snapshots",
                  axial(), d.pressure, d.deviator_stress / d.pressure, d.void_ratio, journal.size(), snapshots.size());
     log_quasi_static(quasi_static, params, servo);
-    stages::log_timing(simulation, system.particles.size(), system.step - first_step, wall + output_seconds,
+    stages::log_timing(simulation, system.particles.size(), system.step - resumed_step, wall + output_seconds,
                        output_seconds);
   });
 }

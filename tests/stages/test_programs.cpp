@@ -314,6 +314,9 @@ TEST(Programs, TriaxRefusesHopelessLoadingsUpFrontNamingTheKey) {
       {"--set axial_strain_rate=1000 --set time_step=1e-5 --set force_time_step=true", {"axial_strain_rate", "per step"}},
       // 6. A material too soft for the pressure names shear_modulus and max_overlap_ratio.
       {"--set shear_modulus=1e6 --set contact_override=true", {"shear_modulus", "too soft", "max_overlap_ratio"}},
+      // 2026-12-16 extremes: 60 % strain on a small cell failed in the neighbour search part-way;
+      // this cell (the default final_strain 0.46) is refused with the strain it does allow.
+      {"", {"key 'final_strain' = 0.46", "neighbour cutoff", "allows -eps11 up to"}},
   };
   for (const auto& c : cases) {
     const Result r = run("gt-triax -i " + state + " -o never.h5 " + c.set);

@@ -49,10 +49,10 @@ TEST(ConvergenceEta, ThePhaseStartsAtRestartAndTheRateIsTheRecentOne) {
 
 TEST(ConvergenceEta, TheSlowestMeasureSetsTheEstimate) {
   ConvergenceEta eta;
-  for (std::int64_t n = 1000; n <= 8000; n += 1000)  // a: 1e-2 at n = 1e4; b: 1e-2 at n = 1e5
+  for (std::int64_t n = 1000; n <= 9000; n += 1000)  // a: 1e-2 at n = 1e4; b: 1e-2 at n = 1e5
     eta.add(n, static_cast<double>(n), {{"a", power_law(1, 2, n), 1e-2}, {"b", power_law(0.1, 0.5, n), 1e-2}});
-  ASSERT_TRUE(eta.steps_left().has_value());
-  EXPECT_NEAR(*eta.steps_left(), 1e5 - 8000, 1e-6 * 1e5);
+  ASSERT_TRUE(eta.steps_left().has_value()) << eta.why_none();
+  EXPECT_NEAR(*eta.steps_left(), 1e5 - 9000, 1e-6 * 1e5);
 }
 
 TEST(ConvergenceEta, NoneWhileAMeasureIsNotDecreasingOrTooFewSamples) {
@@ -63,10 +63,27 @@ TEST(ConvergenceEta, NoneWhileAMeasureIsNotDecreasingOrTooFewSamples) {
   EXPECT_FALSE(eta.eta().has_value());
   EXPECT_EQ(eta.why_none(), "4 of 5 samples in this phase");
   eta.add(8, 8, {{"unbalanced", 0.5 / 8, 1e-2}});
+  EXPECT_FALSE(eta.eta().has_value());  // the first forecast waits for a second
+  EXPECT_EQ(eta.why_none(), "the first forecast of this phase, waiting for a second to confirm it");
+  eta.add(9, 9, {{"unbalanced", 0.5 / 9, 1e-2}});
   EXPECT_TRUE(eta.eta().has_value()) << eta.why_none();
-  for (int n = 9; n <= 16; ++n) eta.add(n, n, {{"unbalanced", 0.1 + 0.01 * n, 1e-2}});  // rising again
+  EXPECT_NEAR(*eta.steps_left(), 50.0 - 9.0, 1e-9);  // 0.5 / n = 1e-2 at n = 50
+  for (int n = 10; n <= 18; ++n) eta.add(n, n, {{"unbalanced", 0.1 + 0.01 * n, 1e-2}});  // rising again
   EXPECT_FALSE(eta.eta().has_value());
-  EXPECT_EQ(eta.why_none(), "unbalanced not falling by 10 % over the last 9 samples");
+  EXPECT_EQ(eta.why_none(), "unbalanced not falling by 10 % over the last 10 samples");
+}
+
+TEST(ConvergenceEta, NoneWhileTheForecastEndMoves) {
+  // 0.5 / n to n = 10 (end forecast at n = 50), then a flicker up to 0.075 at n = 11: the fit
+  // over n = 6..11 has slope -0.455 and forecasts the end at n = 920, a move of 870 steps for
+  // 909 left, above half of them: no estimate until two forecasts agree again.
+  ConvergenceEta eta;
+  for (int n = 1; n <= 10; ++n) eta.add(n, n, {{"unbalanced", 0.5 / n, 1e-2}});
+  ASSERT_TRUE(eta.steps_left().has_value()) << eta.why_none();
+  EXPECT_NEAR(*eta.steps_left(), 40.0, 1e-9);
+  eta.add(11, 11, {{"unbalanced", 0.075, 1e-2}});
+  EXPECT_FALSE(eta.steps_left().has_value());
+  EXPECT_EQ(eta.why_none().rfind("the forecast end moved by ", 0), 0U) << eta.why_none();
 }
 
 TEST(ConvergenceEta, NoneForASaturatedMeasure) {

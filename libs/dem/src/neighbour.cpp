@@ -62,7 +62,7 @@ void Simulation::build_neighbours() {
   // (Cluster scenes bin and wrap the bodies; a member pair takes its bodies' image.)
   for (std::size_t b = 0; b < n; ++b) p.position[b] = cell.wrap(p.position[b]).position;
 
-  const double cutoff = 2.0 * (clusters_ ? max_outer_radius_ : max_radius_) + skin_;
+  const double cutoff = neighbour_cutoff();
   const Vec3 widths = cell.face_widths();
   int bins[3];
   for (int a = 0; a < 3; ++a) {

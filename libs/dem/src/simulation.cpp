@@ -765,20 +765,20 @@ void Simulation::gather_kick(double half_dt) {
         w[b] = wb;
       }
       const double m = mass[b];
-      const Vec3 mv = scale3(m, vb);
-      ks[0] += mv.x() * vb.x();
-      ks[1] += mv.x() * vb.y();
-      ks[2] += mv.x() * vb.z();
-      ks[3] += mv.y() * vb.y();
-      ks[4] += mv.y() * vb.z();
-      ks[5] += mv.z() * vb.z();
+      detail::add_kinetic_tensor(ks, m, vb);
       kinetic += 0.5 * (m * norm2(vb) + inertia[b] * norm2(wb));
     }
-    acc.kinetic_sum << ks[0], ks[1], ks[2], ks[1], ks[3], ks[4], ks[2], ks[4], ks[5];
+    acc.kinetic_sum = detail::symmetric_from_upper(ks);
     acc.kinetic_energy = kinetic;
     acc.local_work = local_work;
     acc.body_work = body_work;
   }
+  reduce_gather_chunks(chunks, false);
+}
+
+// The chunks' sums in chunk order (the same bits for any thread count); clusters add their
+// branch-vector corrections to the contact stress sum.
+void Simulation::reduce_gather_chunks(std::size_t chunks, bool branch_corrections) {
   kinetic_sum_.setZero();
   kinetic_energy_ = 0.0;
   double work = 0.0;
@@ -788,6 +788,7 @@ void Simulation::gather_kick(double half_dt) {
     kinetic_energy_ += body_chunks_[c].kinetic_energy;
     work += body_chunks_[c].local_work;
     body_work += body_chunks_[c].body_work;
+    if (branch_corrections) contact_sum_ += body_chunks_[c].branch_correction;
   }
   step_local_damping_work_ += work;
   step_body_damping_work_ += body_work;
@@ -948,35 +949,17 @@ void Simulation::gather_kick_clusters(double half_dt) {
         p.angular_velocity[b] = wb;
       }
       const double mb = p.mass[b];
-      const Vec3 mv = scale3(mb, vb);
-      ks[0] += mv.x() * vb.x();
-      ks[1] += mv.x() * vb.y();
-      ks[2] += mv.x() * vb.z();
-      ks[3] += mv.y() * vb.y();
-      ks[4] += mv.y() * vb.z();
-      ks[5] += mv.z() * vb.z();
+      detail::add_kinetic_tensor(ks, mb, vb);
       const double spin = isotropic_[b] ? 0.5 * moments[0] * norm2(wb) : rigid::rotational_energy(p.orientation[b], moments, wb);
       kinetic += 0.5 * mb * norm2(vb) + spin;
     }
-    acc.kinetic_sum << ks[0], ks[1], ks[2], ks[1], ks[3], ks[4], ks[2], ks[4], ks[5];
+    acc.kinetic_sum = detail::symmetric_from_upper(ks);
     acc.kinetic_energy = kinetic;
     acc.local_work = local_work;
     acc.body_work = body_work;
     acc.branch_correction = correction;
   }
-  kinetic_sum_.setZero();
-  kinetic_energy_ = 0.0;
-  double work = 0.0;
-  double body_work = 0.0;
-  for (std::size_t c = 0; c < chunks; ++c) {
-    kinetic_sum_ += body_chunks_[c].kinetic_sum;
-    kinetic_energy_ += body_chunks_[c].kinetic_energy;
-    work += body_chunks_[c].local_work;
-    body_work += body_chunks_[c].body_work;
-    contact_sum_ += body_chunks_[c].branch_correction;
-  }
-  step_local_damping_work_ += work;
-  step_body_damping_work_ += body_work;
+  reduce_gather_chunks(chunks, true);
 }
 
 void Simulation::check_health(bool full_scan) {

@@ -3,6 +3,7 @@
 // Cundall's local damping.
 #pragma once
 #include <graintrace/dem/events.hpp>
+#include <graintrace/geom/vec3_ops.hpp>
 #include <graintrace/geom/vector.hpp>
 
 #include <cmath>
@@ -63,6 +64,24 @@ struct BodyChunk {
   double max_drift2;        ///< largest squared non-affine displacement since the build, m^2
   geom::Mat3 branch_correction;  ///< clusters: -sum over members of arm (x) member force, N m
 };
+
+/// Adds m v (x) v to `upper`, the upper triangle of a symmetric sum (xx, xy, xz, yy, yz, zz).
+inline void add_kinetic_tensor(double (&upper)[6], double m, const geom::Vec3& v) {
+  const geom::Vec3 mv = geom::scale3(m, v);
+  upper[0] += mv.x() * v.x();
+  upper[1] += mv.x() * v.y();
+  upper[2] += mv.x() * v.z();
+  upper[3] += mv.y() * v.y();
+  upper[4] += mv.y() * v.z();
+  upper[5] += mv.z() * v.z();
+}
+
+/// The symmetric matrix of an upper triangle written by add_kinetic_tensor.
+inline geom::Mat3 symmetric_from_upper(const double (&upper)[6]) {
+  geom::Mat3 out;
+  out << upper[0], upper[1], upper[2], upper[1], upper[3], upper[4], upper[2], upper[4], upper[5];
+  return out;
+}
 
 /// Cundall local damping: f_k -= alpha |f_k| sign(v_k); returns the work it dissipates over
 /// a (half) kick of duration h, alpha sum_k |f_k| |v_k| h, J.

@@ -63,6 +63,18 @@ void check_strain_per_step(double rate, double time_step, const std::string& rat
                               rate_source, rate, time_step, strain, k_limit));
 }
 
+void check_cell_for_strain(const dem::Simulation& simulation, const dem::System& system, double final_strain) {
+  const double width = system.cell.face_widths()[0] * std::exp(-final_strain);
+  const double needed = 2.0 * simulation.neighbour_cutoff();
+  if (width >= needed) return;
+  const double largest = std::log(system.cell.face_widths()[0] / needed);
+  throw bad_input(fmt::format(
+      "key 'final_strain' = {:g}: the cell would be {:.3g} m long along the axis, less than twice the neighbour "
+      "cutoff {:.3g} m (2 x largest radius + skin); this cell allows -eps11 up to {:.3g} (use more particles or a "
+      "smaller final_strain)",
+      final_strain, width, simulation.neighbour_cutoff(), largest));
+}
+
 void check_step_budget(double expected_steps, std::int64_t max_steps, const std::string& what) {
   if (std::isfinite(expected_steps) && expected_steps <= static_cast<double>(max_steps)) return;
   throw bad_input(fmt::format("{} needs about {:.3g} steps, more than key 'max_steps' = {} (raise max_steps if this "
@@ -77,6 +89,8 @@ Progress::Progress(std::string what, double total)
 void ConvergenceEta::restart(std::int64_t step) {
   phase_start_ = step;
   samples_.clear();
+  end_now_.reset();
+  end_before_.reset();
 }
 
 void ConvergenceEta::add(std::int64_t step, double seconds, const std::vector<Convergence>& measures) {
@@ -85,6 +99,9 @@ void ConvergenceEta::add(std::int64_t step, double seconds, const std::vector<Co
   // Keep the later half of the phase: the samples at least half-way from its start to now.
   const double half = 0.5 * static_cast<double>(step - phase_start_);
   while (!samples_.empty() && static_cast<double>(samples_.front().step - phase_start_) < half) samples_.pop_front();
+  end_before_ = end_now_;
+  const auto left = fitted_steps_left();
+  end_now_ = left ? std::optional<double>(static_cast<double>(step) + *left) : std::nullopt;
 }
 
 namespace {
@@ -134,7 +151,21 @@ std::vector<std::size_t> ConvergenceEta::stalled() const {
   return out;
 }
 
+// Two forecasts in a row must agree: the end may move by at most this fraction of the time
+// left. A true power law forecasts the same end at every sample; the fit over the first
+// samples of a phase can move it several-fold (the paper scene's phase forecast of 179 s after
+// one of 103 s, for 54 s real).
+constexpr double k_max_end_shift = 0.5;
+
 std::optional<double> ConvergenceEta::steps_left() const {
+  const auto left = fitted_steps_left();
+  if (!left || *left == 0.0) return left;
+  if (!end_before_) return std::nullopt;
+  if (std::abs(*end_now_ - *end_before_) > k_max_end_shift * *left) return std::nullopt;
+  return left;
+}
+
+std::optional<double> ConvergenceEta::fitted_steps_left() const {
   if (samples_.size() < k_min_samples || !stalled().empty()) return std::nullopt;
   const Sample& now = samples_.back();
   const double elapsed = static_cast<double>(now.step - phase_start_);
@@ -164,6 +195,12 @@ std::string ConvergenceEta::why_none() const {
   if (eta()) return "";
   if (samples_.size() < k_min_samples)
     return fmt::format("{} of {} samples in this phase", samples_.size(), k_min_samples);
+  if (fitted_steps_left()) {
+    if (!end_before_) return "the first forecast of this phase, waiting for a second to confirm it";
+    const double step = static_cast<double>(samples_.back().step);
+    return fmt::format("the forecast end moved by {:.0f} % of the time left since the last sample",
+                       100 * std::abs(*end_now_ - *end_before_) / std::max(*end_now_ - step, 1.0));
+  }
   std::string names;
   for (std::size_t m : stalled()) names += (names.empty() ? "" : ", ") + samples_.back().measures[m].name;
   return fmt::format("{} not falling by 10 % over the last {} samples", names, samples_.size());

@@ -3,6 +3,7 @@
 #include <graintrace/contact/registry.hpp>
 #include <graintrace/core/error.hpp>
 
+#include <limits>
 #include <map>
 
 #include <spdlog/spdlog.h>
@@ -39,6 +40,40 @@ void declare_engine_params(ParamTable& table) {
       .integer("steps", 1000, "", "fixed mode: steps to run", Range::non_negative())
       .real("checkpoint_minutes", 10.0, "min", "wall time between checkpoints (OUTPUT.checkpoint; 0: none)",
               Range::non_negative());
+}
+
+void declare_triaxial_loading_params(ParamTable& table) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  table.real("target_pressure", 100.0e3, "Pa", "mean stress held (paper: 100 kPa)", Range::positive(1e9))
+      .real("inertial_number", 2.7e-4, "1",
+            "target I = gamma_dot sqrt(m/(p d)) with d = D50, gamma_dot taken as 1.5 |eps_dot_11| (paper: < 3e-4; "
+            "aimed 10 % below it because dilatancy widens |L11 - L33| beyond 1.5 |L11| and p flickers: a run aimed "
+            "at 3e-4 peaked at 3.09e-4)",
+            Range::positive(1))
+      .real("axial_strain_rate", 0.0, "s-1", "|L11| given directly (0: from inertial_number)", Range::non_negative(1e3))
+      .real("final_strain", 0.46, "1", "stop at this -eps11 (paper: about 0.46)", Range::open(0, 1))
+      .real("relaxation_time", 2.0e-6, "s", "servo: time over which the p error is removed", Range::positive())
+      .real("max_lateral_rate", 100.0, "s-1", "servo: bound on the feedback part of L22 = L33", Range::positive())
+      .real("bound_inertial_number", 3.0e-4, "1", "quasi-static check: max I (paper: < 3e-4)", Range::positive())
+      .real("bound_kinetic_over_elastic", 0.03, "1", "quasi-static check: max kinetic / elastic energy (paper: < 3 %)",
+            Range::positive())
+      .real("bound_kinetic_over_friction_work", 0.003, "1",
+            "quasi-static check: max kinetic energy / frictional work per strain_window (paper: < 0.3 % per 1 %)",
+            Range::positive())
+      .real("bound_unbalanced_force_ratio", 0.02, "1",
+            "quasi-static check: mean unbalanced force / mean contact force (paper: < 2 %)", Range::positive())
+      .real("strain_window", 0.01, "1", "quasi-static check: the axial strain window of the friction-work bound",
+            Range::positive(1))
+      .integer("series_interval", 1000, "", "steps between diagnostics rows", Range::closed(1, inf))
+      .real_list("snapshot_strains",
+                 {0.0, 2.5e-5, 5.0e-5, 7.5e-5, 0.01, 0.02, 0.04, 0.06, 0.061, 0.07, 0.1, 0.2, 0.3, 0.4}, "1",
+                 "-eps11 at which snapshot pairs are taken (paper: small strains after the first increment and below "
+                 "0.01 %, Fig. 7 at 0.0025 %; large from 1 % to 40 %; 0 and 6 % for chi; 6 % + 0.1 % and + 1 % for "
+                 "Fig. 10)",
+                 Range::non_negative(1))
+      .real("snapshot_increment", 1.0e-5, "1", "-eps11 between the two snapshots of a pair", Range::positive(1))
+      .integer("max_steps", 100000000, "", "refuse (exit 2) a loading estimated to need more steps than this",
+               Range::closed(1, inf));
 }
 
 void apply_contact_law(const Params& params, const std::optional<contact::ContactLaw>& input_law,

@@ -113,7 +113,7 @@ void Series::read(const io::Group& root) {
 Journal::Journal(const dem::System& system, const geom::Mat3& reference_lattice, double strong_force_ratio,
                  std::int64_t strong_check_interval)
     : system_(system), reference_lattice_(reference_lattice), check_interval_(strong_check_interval) {
-  if (check_interval_ <= 0) throw bad_input("key 'strong_check_interval': must be positive");
+  if (check_interval_ < 0) throw bad_input("key 'strong_check_interval': must not be negative");
   for (const auto id : system.particles.id) contacts_of_[id] = 0;
   const auto records = dem::contact_records(system);
   double mean = 0;
@@ -126,7 +126,7 @@ Journal::Journal(const dem::System& system, const geom::Mat3& reference_lattice,
     initial_sub_.insert(initial_sub_.end(), {r.first_sub, r.second_sub});
     initial_force_.push_back(r.normal_force);
     initial_strong_.push_back(r.normal_force > strong_force_ratio * mean ? 1 : 0);
-    if (initial_strong_.back())
+    if (initial_strong_.back() && check_interval_ > 0)
       strength_[{r.first_id, r.second_id, r.first_sub, r.second_sub}] = {true, true, r.normal_force,
                                                                            strong_force_ratio * mean};
   }
@@ -146,7 +146,10 @@ void Journal::append(std::int64_t step, double strain, std::uint8_t kind, const 
 }
 
 void Journal::on_events(std::span<const dem::ContactEvent> events, double strong_threshold) {
-  const double strain = log_strain(system_.cell, reference_lattice_)[0];
+  record(events, log_strain(system_.cell, reference_lattice_)[0], strong_threshold);
+}
+
+void Journal::record(std::span<const dem::ContactEvent> events, double strain, double strong_threshold) {
   for (const auto& e : events) {
     const bool swap = e.first_id > e.second_id;
     const std::int64_t a = swap ? e.second_id : e.first_id, b = swap ? e.first_id : e.second_id;
@@ -192,7 +195,7 @@ void Journal::on_events(std::span<const dem::ContactEvent> events, double strong
 }
 
 void Journal::check() {
-  if (check_interval_ == 1) return;
+  if (check_interval_ <= 1) return;
   const double strain = log_strain(system_.cell, reference_lattice_)[0];
   for (auto it = strength_.begin(); it != strength_.end();) {
     Strength& s = it->second;
@@ -244,7 +247,7 @@ void Journal::read(const io::Group& root) {
   for (const auto id : initial_id_) ++contacts_of_[id];
   strength_.clear();
   for (std::size_t k = 0; k < initial_strong_.size(); ++k)
-    if (initial_strong_[k])
+    if (initial_strong_[k] && check_interval_ > 0)
       strength_[{initial_id_[2 * k], initial_id_[2 * k + 1], initial_sub_[2 * k], initial_sub_[2 * k + 1]}] = {
           true, true, initial_force_[k], 0.0};
   for (std::size_t k = 0; k < kind_.size(); ++k) {

@@ -92,6 +92,9 @@ class Simulation {
   [[nodiscard]] std::int64_t rebuild_count() const { return rebuild_count_; }
   /// Verlet skin, m.
   [[nodiscard]] double skin() const { return skin_; }
+  /// Centre distance within which pairs are listed: 2 x largest (outer) radius + skin, m. The
+  /// neighbour search needs every cell face width to be at least twice this.
+  [[nodiscard]] double neighbour_cutoff() const { return 2.0 * (clusters_ ? max_outer_radius_ : max_radius_) + skin_; }
   /// Row index of the model in the registry.
   [[nodiscard]] std::size_t model_index() const { return model_index_; }
   /// Threads used.
@@ -121,6 +124,9 @@ class Simulation {
   /// Cluster scenes: the rigid-body kick and drift, and the gather over members to bodies.
   void kick_drift_clusters(double dt);
   void gather_kick_clusters(double half_dt);
+  /// The gather's per-chunk sums (kinetic tensor and energy, damping work; clusters: the
+  /// branch corrections of the contact stress), in chunk order.
+  void reduce_gather_chunks(std::size_t chunks, bool branch_corrections);
   /// Cluster scenes: member arms, positions, velocities and spins from the bodies' state.
   void update_member_motion();
   void check_health(bool full_scan);

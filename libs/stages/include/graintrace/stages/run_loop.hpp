@@ -45,7 +45,9 @@ class ConvergenceEta {
   void restart(std::int64_t step);
   /// Adds a sample at `step`, taken `seconds` after the start.
   void add(std::int64_t step, double seconds, const std::vector<Convergence>& measures);
-  /// Steps left in the phase from the latest sample; nullopt when none can be given (see `why_none`).
+  /// Steps left in the phase from the latest sample; nullopt when none can be given (see
+  /// `why_none`): too few samples, a measure not falling, or a forecast end that moved by more
+  /// than half the time left since the previous sample (an early fit still settling).
   [[nodiscard]] std::optional<double> steps_left() const;
   /// Wall seconds per step over the fit window (nullopt before two samples).
   [[nodiscard]] std::optional<double> seconds_per_step() const;
@@ -62,8 +64,13 @@ class ConvergenceEta {
   };
   // Indices of the measures above tolerance that do not fall by 10 % over the window.
   [[nodiscard]] std::vector<std::size_t> stalled() const;
+  // The fit's steps left from the latest sample, before the stability check.
+  [[nodiscard]] std::optional<double> fitted_steps_left() const;
   std::int64_t phase_start_ = 0;
   std::deque<Sample> samples_;  ///< the later half of the phase
+  /// The step at which the phase was forecast to end after the latest and the previous sample:
+  /// an estimate is given only once two forecasts in a row agree (see steps_left).
+  std::optional<double> end_now_, end_before_;
 };
 
 /// What follows the current phase of a converging stage, for its ETA (gt-compact's friction
@@ -120,6 +127,10 @@ void check_material_for_pressure(const dem::System& system, double pressure, dou
 /// Refuses a cell strain per step (rate x time step) above 1e-3; `rate_source` says where the
 /// rate came from ("key 'inertial_number' = 0.1").
 void check_strain_per_step(double rate, double time_step, const std::string& rate_source);
+/// Refuses an axial compression to -eps11 = `final_strain` (log strain from the start of the
+/// loading) that would leave the cell's axial width below twice the neighbour cutoff (2 x
+/// largest radius + skin): a cell too short in particles for that strain (key 'final_strain').
+void check_cell_for_strain(const dem::Simulation& simulation, const dem::System& system, double final_strain);
 /// Refuses a run estimated to need more than `max_steps` steps (key 'max_steps').
 void check_step_budget(double expected_steps, std::int64_t max_steps, const std::string& what);
 

@@ -18,6 +18,12 @@ namespace graintrace::stages {
 /// integrator parameters, and the fixed-mode `steps` and `checkpoint_minutes` that both
 /// simulation stages take.
 void declare_engine_params(ParamTable& table);
+/// Declares what a triaxial loading at constant p takes wherever it runs (gt-triax, and
+/// gt-lammps for LAMMPS): target_pressure, inertial_number or axial_strain_rate, final_strain,
+/// the lateral servo's relaxation_time and max_lateral_rate, the paper's four quasi-static
+/// bounds and their strain_window, series_interval, snapshot_strains, snapshot_increment and
+/// max_steps. Each engine adds its own keys.
+void declare_triaxial_loading_params(ParamTable& table);
 /// The contact law from the parameters and the input's law (`input_law`, from the file named
 /// `input`), set on `system` (System::set_law). Throws bad_input ("key '...'") for an
 /// impossible value or a change of the input's law without contact_override.

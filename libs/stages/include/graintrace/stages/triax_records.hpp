@@ -44,10 +44,14 @@ class Journal final : public dem::ContactObserver {
  public:
   /// Starts from the contacts touching now (written to /journal/initial). Strong/weak
   /// crossings are recorded when they hold at a check, every `strong_check_interval` steps
-  /// (1: every step; flickers shorter than the interval are then not recorded).
+  /// (1: every step; flickers shorter than the interval are then not recorded; 0: the engine
+  /// reports none, as LAMMPS's fix pair/tracker, and the journal writes none, not even when
+  /// a contact strong at the start breaks).
   Journal(const dem::System& system, const geom::Mat3& reference_lattice, double strong_force_ratio,
           std::int64_t strong_check_interval);
   void on_events(std::span<const dem::ContactEvent> events, double strong_threshold) override;
+  /// The events of one step at axial log strain `strain` (on_events takes it from the cell).
+  void record(std::span<const dem::ContactEvent> events, double strain, double strong_threshold);
   /// Writes the strong/weak crossings that hold now; call every strong_check_interval steps.
   void check();
   void write(const io::Group& root) const;
