@@ -158,7 +158,10 @@ namespace {
 // Runs `program` with `args` uninterrupted into a.h5, then into b.h5 checkpointing every
 // ~0.1 s, killed with SIGKILL once a checkpoint exists, then again with the same command.
 // Every dataset and attribute must be equal (h5diff's exact comparison), /provenance aside.
-void expect_resume_bit_for_bit(const std::string& program, const std::vector<std::string>& args) {
+// SIGKILL once a checkpoint exists (checkpoints every 0.12 s); or SIGTERM 0.3 s into the run
+// with no periodic checkpoint due (every 60 min): the stage writes one and exits 143.
+void expect_resume_bit_for_bit(const std::string& program, const std::vector<std::string>& args, int sig = SIGKILL) {
+  const std::string minutes = sig == SIGKILL ? "checkpoint_minutes=0.002" : "checkpoint_minutes=60";
   std::string joined;
   for (const auto& a : args) joined += " '" + a + "'";
   ASSERT_EQ(run(program + joined + " -o a.h5 --set checkpoint_minutes=0").exit_code, 0);
@@ -172,21 +175,31 @@ void expect_resume_bit_for_bit(const std::string& program, const std::vector<std
     const std::string path = std::string(GT_BIN_DIR) + "/" + program;
     std::vector<std::string> argv_text = {path};
     argv_text.insert(argv_text.end(), args.begin(), args.end());
-    for (const char* extra : {"--set", "checkpoint_minutes=0.002", "--log-level", "off", "-o", "b.h5"}) argv_text.emplace_back(extra);
+    for (const std::string& extra : {std::string("--set"), minutes, std::string("--log-level"), std::string("off"),
+                                     std::string("-o"), std::string("b.h5")})
+      argv_text.push_back(extra);
     std::vector<char*> argv;
     for (auto& a : argv_text) argv.push_back(a.data());
     argv.push_back(nullptr);
     execv(path.c_str(), argv.data());
     _exit(127);
   }
-  for (int k = 0; k < 3000 && !fs::exists(checkpoint); ++k) usleep(5000);
-  kill(child, SIGKILL);
+  if (sig == SIGKILL)
+    for (int k = 0; k < 3000 && !fs::exists(checkpoint); ++k) usleep(5000);
+  else
+    usleep(300000);
+  kill(child, sig);
   int status = 0;
   waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << program << " finished before it could be killed";
+  if (sig == SIGKILL) {
+    ASSERT_TRUE(WIFSIGNALED(status)) << program << " finished before it could be killed";
+  } else {
+    ASSERT_TRUE(WIFEXITED(status)) << program << " was killed by SIGTERM instead of stopping with a checkpoint";
+    ASSERT_EQ(WEXITSTATUS(status), 128 + SIGTERM) << program << " finished before the signal, or failed";
+  }
   ASSERT_TRUE(fs::exists(checkpoint));
   EXPECT_FALSE(fs::exists(work_dir() / "b.h5")) << "a killed run must not leave a finished-looking output";
-  const Result resumed = run(program + joined + " -o b.h5 --set checkpoint_minutes=0.002");
+  const Result resumed = run(program + joined + " -o b.h5 --set " + minutes);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_FALSE(fs::exists(checkpoint)) << "the checkpoint is removed once the output is complete";
   const std::string diff = "h5diff --exclude-path /provenance " + (work_dir() / "a.h5").string() + " " +
@@ -198,6 +211,19 @@ void expect_resume_bit_for_bit(const std::string& program, const std::vector<std
 TEST(Programs, KilledTriaxResumesFromItsCheckpointBitForBit) {
   expect_resume_bit_for_bit("gt-triax", {"-i", compacted(), "--threads", "1", "--set", "final_strain=0.01", "--set",
                                          "snapshot_strains=[0.0, 0.005]"});
+}
+
+// Ctrl-C, gt-run's stop, scancel and SLURM's time limit send SIGINT or SIGTERM: the stage
+// writes a checkpoint where it is and exits 143 (SIGTERM), and the rerun ends bit for bit.
+TEST(Programs, TerminatedTriaxCheckpointsWhereItIsAndResumesBitForBit) {
+  expect_resume_bit_for_bit("gt-triax", {"-i", compacted(), "--threads", "1", "--set", "final_strain=0.02", "--set",
+                                         "snapshot_strains=[0.0, 0.005]"},
+                            SIGTERM);
+}
+
+TEST(Programs, TerminatedCompactionCheckpointsWhereItIsAndResumesBitForBit) {
+  ASSERT_EQ(run("gt-pack --set count=150 --set solid_fraction=0.45 -o p150t.h5").exit_code, 0);
+  expect_resume_bit_for_bit("gt-compact", {"-i", "p150t.h5", "--threads", "1"}, SIGTERM);
 }
 
 TEST(Programs, KilledJagerTriaxResumesFromItsCheckpointBitForBit) {

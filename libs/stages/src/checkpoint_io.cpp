@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <csignal>
 
 namespace graintrace::stages {
 
@@ -37,6 +38,11 @@ std::string image_digest(const dem::KernelImage& image) {
 std::string start_over_hint(const std::filesystem::path& path) {
   return "delete " + path.string() + " or rerun with --no-resume to start over";
 }
+// The stop signal received (0: none). Set by the handler, read by the run loop's thread.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void record_stop_signal(int sig) { g_stop_signal = sig; }
+
 }  // namespace
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& output) {
@@ -111,6 +117,12 @@ Checkpointer::Checkpointer(const std::filesystem::path& output, const Provenance
     : path_(checkpoint_path(output)), provenance_(provenance), key_(resume_key(provenance)), minutes_(minutes),
       last_(std::chrono::steady_clock::now()) {
   if (!(minutes >= 0)) throw bad_input("key 'checkpoint_minutes': must not be negative");
+  if (minutes_ > 0) {
+    struct sigaction action {};
+    action.sa_handler = record_stop_signal;
+    sigemptyset(&action.sa_mask);
+    for (const int sig : {SIGINT, SIGTERM}) sigaction(sig, &action, nullptr);
+  }
 }
 
 std::optional<std::int64_t> Checkpointer::resume(dem::Simulation& simulation,
@@ -127,13 +139,20 @@ std::optional<std::int64_t> Checkpointer::resume(dem::Simulation& simulation,
 }
 
 bool Checkpointer::due() const {
-  return minutes_ > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >= 60 * minutes_;
+  return minutes_ > 0 &&
+         (g_stop_signal != 0 ||
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >= 60 * minutes_);
 }
 
 void Checkpointer::write(const dem::Simulation& simulation, std::int64_t next_snapshot,
                          const std::function<void(const io::Group&)>& write_records) {
-  write_checkpoint(path_, dem::capture(simulation), key_, next_snapshot, provenance_, write_records);
+  const dem::KernelImage image = dem::capture(simulation);
+  write_checkpoint(path_, image, key_, next_snapshot, provenance_, write_records);
   last_ = std::chrono::steady_clock::now();
+  if (const int sig = g_stop_signal; sig != 0)
+    throw Error(static_cast<ExitCode>(128 + sig),
+                std::string(sig == SIGINT ? "SIGINT" : "SIGTERM") + " received: stopped with a checkpoint in " +
+                    path_.string() + "; run the same command again to resume from it");
 }
 
 void Checkpointer::remove() const {

@@ -37,17 +37,24 @@ struct Checkpoint {
 
 /// What a long stage does with checkpoints: resume from a matching one, write one when
 /// `minutes` of wall time have passed, remove it once the output is complete.
+/// With checkpoints on, SIGINT and SIGTERM (Ctrl-C, gt-run's stop, SLURM's scancel or time
+/// limit) do not kill the stage: the next checkpoint point writes a checkpoint and the stage
+/// exits with 128 + the signal (130, 143), so running the same command again resumes where it
+/// stopped. A signal during the final output write lets that write finish.
 class Checkpointer {
  public:
-  /// Checkpoints of `output` every `minutes` (0: none; negative: bad_input).
+  /// Checkpoints of `output` every `minutes` (0: none, and the signals keep their default
+  /// action; negative: bad_input).
   Checkpointer(const std::filesystem::path& output, const Provenance& provenance, double minutes);
   /// Restores `simulation` and, through `read_records`, the stage's records from a checkpoint
   /// of this very run; returns its next_snapshot counter, or nullopt when there is none.
   [[nodiscard]] std::optional<std::int64_t> resume(dem::Simulation& simulation,
                                                    const std::function<void(const io::Group&)>& read_records);
-  /// Whether the interval has passed since the last checkpoint (or the start).
+  /// Whether the interval has passed since the last checkpoint (or the start), or a stop
+  /// signal has arrived.
   [[nodiscard]] bool due() const;
-  /// Writes a checkpoint now.
+  /// Writes a checkpoint now; after a stop signal, then throws the Error that exits with
+  /// 128 + the signal, naming the checkpoint.
   void write(const dem::Simulation& simulation, std::int64_t next_snapshot,
              const std::function<void(const io::Group&)>& write_records);
   /// Removes the checkpoint file, if any.
