@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   spec.max_inputs = 1;
   spec.params
       .string_list("chi_snapshots", {}, "snapshot pairs for chi, as keys <k> or names <k>a (overrides chi_strains)")
-      .real_list("chi_strains", d.chi_strains, "1", "-eps11 of the chi pairs: the pair whose a is nearest each (paper: 0, 0.06)")
+      .real_list("chi_strains", d.chi_strains, "1", "-eps11 of the chi pairs: the pair whose a is nearest each (paper: the start of loading and 0.06; the start "
+                 "is the first pair after the start-up transient from rest, gt-triax's 2.5e-5)")
       .integer("max_distance", d.max_distance, "", "chi at hop distances 1..max_distance (paper: 8)", Range::closed(1, 1000))
       .integer("rattler_min_contacts", static_cast<std::int64_t>(d.rattler_min_contacts), "",
                "particles with fewer contacts (iterated) are rattlers, left out of the graph",

@@ -89,7 +89,7 @@ TEST(GtGraph, AffineLatticeGivesChiOne) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const io::File f = io::open_checked(scratch("graph.h5").string(), {"graintrace.graph"});
   const auto root = f.root();
-  // Defaults chi_strains [0, 0.06] both pick the only pair, 0a/0b, once.
+  // Defaults chi_strains [2.5e-5, 0.06] both pick the only pair, 0a/0b, once.
   EXPECT_EQ(root.read_strings("chi/snapshot"), (std::vector<std::string>{"0a"}));
   EXPECT_EQ(root.read<std::int64_t>("chi/rattlers"), (std::vector<std::int64_t>{0}));
   const auto count = root.read<std::int64_t>("chi/count");

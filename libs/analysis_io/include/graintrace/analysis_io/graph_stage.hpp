@@ -18,7 +18,10 @@ namespace graintrace::analysis_io {
 /// Settings of the graph stage.
 struct GraphStageOptions {
   std::vector<std::string> chi_snapshots;      ///< pair keys <k> or names <k>a for χ; overrides chi_strains
-  std::vector<double> chi_strains = {0.0, 0.06};  ///< s = −ε11: the pair whose a is nearest each
+  /// s = −ε11: the pair whose a is nearest each. "The start of loading" is the first pair after
+  /// the start-up transient (2.5e-5), not the pair from rest, whose motions are the transient's
+  /// (std χ at distance 1: 0.65 from rest, 1.30 at 2.5e-5 on the paper scene; paper 1.56).
+  std::vector<double> chi_strains = {2.5e-5, 0.06};
   int max_distance = 8;                        ///< χ at hop distances 1..max_distance
   std::size_t rattler_min_contacts = 2;        ///< fewer contacts (iterated) make a rattler (as libs/dem)
   bool force_chains = true;                    ///< compute Fig. 10
