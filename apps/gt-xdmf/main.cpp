@@ -22,8 +22,9 @@ int main(int argc, char** argv) {
     report::XdmfOptions options;
     options.time_value = context.params.string("time_value");
     const auto summary = report::write_xdmf(context.inputs.front(), context.output, options, context.provenance);
-    spdlog::info("wrote {}, {} and {}: {} time steps{}, {} contacts ({} drawn to a periodic image)",
+    spdlog::info("wrote {}, {} and {}: {} time steps{}, {} contacts ({} drawn to a periodic image){}",
                  context.output.string(), summary.sidecar.string(), summary.script.string(), summary.snapshots,
-                 summary.final_state ? " (the last is the final state)" : "", summary.contacts, summary.image_nodes);
+                 summary.final_state ? " (the last is the final state)" : "", summary.contacts, summary.image_nodes,
+                 summary.member_spheres ? "; particles drawn as their member spheres" : "");
   });
 }

@@ -73,7 +73,7 @@ TEST(PairContactSteps, PureRollingThroughPeriodicImage) {
   EXPECT_EQ(pairs[0].key, "0");
   const auto a = analysis_io::read_snapshot(file, "0a");
   const auto b = analysis_io::read_snapshot(file, "0b");
-  const auto steps = analysis_io::pair_contact_steps(a, b);
+  const auto steps = analysis_io::pair_contact_steps(a, b, analysis_io::MemberRadii::read(file));
   ASSERT_EQ(steps.steps.size(), 2u);
   EXPECT_EQ(steps.unmatched, 0u);
   const Vec3 n = Vec3(1, 1, 0).normalized();
@@ -91,6 +91,104 @@ TEST(PairContactSteps, PureRollingThroughPeriodicImage) {
     EXPECT_NEAR(m.du_ideal_t.norm(), 1.5e-4, 1e-3 * 1.5e-4);
     EXPECT_NEAR(m.latitude_deg, 45.0, 0.01);
   }
+}
+
+namespace {
+
+// Two of the paper's octahedral clusters (Kuhn's members: central 0.8, satellites 0.6 at
+// 0.64, unit size): q's central member (radius b = 0.8) rolls without slip on the +x
+// satellite of the fixed cluster p (radius a = 0.6, centre 0.64 e1 from p's centre) by an
+// angle phi about e3. Closed form (rigid bodies, first order in phi = 1e-4): q's centre (its
+// central member's) turns by phi about the satellite's centre at distance a + b, q turns by
+// phi (a + b) / b; du_centers = (a + b) phi t, du_rigid = 0, and the contact traces an arc
+// a phi on each surface, so du_roll = t_p ds_p = a phi t (t = e3 x n). Eq. 6 with the
+// particles' nominal radius (1) in place of the members' would give another roll; Eq. 9 uses
+// the branch between the particles' centres, 0.64 e1 + (a + b) n, not along n.
+constexpr double k_sat = 0.6, k_core = 0.8, k_offset = 0.64;
+
+std::vector<fixture::FixtureMember> octahedral_members() {
+  std::vector<fixture::FixtureMember> m{{0, 0, 0, k_core}};
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {1.0, -1.0}) {
+      fixture::FixtureMember s{0, 0, 0, k_sat};
+      s[static_cast<std::size_t>(axis)] = sign * k_offset;
+      m.push_back(s);
+    }
+  return m;
+}
+
+fixture::TriaxFixture rolling_clusters() {
+  const Vec3 n = Vec3(1, 1, 0).normalized();
+  const Vec3 n_after = Eigen::AngleAxisd(k_phi, Vec3::UnitZ()) * n;
+  fixture::TriaxFixture f;
+  f.particles = 2;
+  f.cluster = octahedral_members();
+  const Vec3 x_p(5, 5, 5);
+  const Vec3 satellite = x_p + k_offset * Vec3::UnitX();
+  for (int k = 0; k < 2; ++k) {
+    const bool after = k == 1;
+    fixture::FixtureSnapshot s;
+    s.name = after ? "0b" : "0a";
+    s.strain = after ? std::log(1 - 1e-4) : 0.0;
+    s.step = after ? 110 : 100;
+    s.time = after ? 1.1 : 1.0;
+    s.cell = after ? Eigen::Matrix3d(Vec3(10 * (1 - 1e-4), 10 * (1 + 5e-5), 10 * (1 + 5e-5)).asDiagonal())
+                   : Eigen::Matrix3d(10 * Eigen::Matrix3d::Identity());
+    s.id = {0, 1};
+    s.radius = {1, 1};
+    const Vec3 m = after ? n_after : n;
+    s.position = {x_p, satellite + (k_sat + k_core) * m};
+    const double turn = after ? k_phi * (k_sat + k_core) / k_core : 0.0;
+    s.orientation = {Eigen::Quaterniond::Identity(), Eigen::Quaterniond(Eigen::AngleAxisd(turn, Vec3::UnitZ()))};
+    s.contacts = {fixture::FixtureContact{0, 1, {1, 0}, {0, 0, 0}, m, satellite + k_sat * m, 1.0}};
+    f.snapshots.push_back(s);
+  }
+  return f;
+}
+
+}  // namespace
+
+TEST(PairContactSteps, ClusterMembersRollOnEachOther) {
+  fixture::write_triax(scratch("rolling_clusters.h5"), rolling_clusters());
+  const io::File file = io::open_checked(scratch("rolling_clusters.h5").string(), {"graintrace.triax"});
+  const auto members = analysis_io::MemberRadii::read(file);
+  EXPECT_FALSE(members.spheres_only());
+  EXPECT_EQ(members.unit(0, 1), k_sat);
+  EXPECT_EQ(members.unit(1, 0), k_core);
+  const auto a = analysis_io::read_snapshot(file, "0a");
+  const auto b = analysis_io::read_snapshot(file, "0b");
+  const auto steps = analysis_io::pair_contact_steps(a, b, members);
+  ASSERT_EQ(steps.steps.size(), 1u);
+  EXPECT_EQ(steps.steps[0].radius_p, k_sat);
+  EXPECT_EQ(steps.steps[0].radius_q, k_core);
+  const auto m = analysis::contact_motion(steps.steps[0]);
+  const Vec3 n = Vec3(1, 1, 0).normalized();
+  const Vec3 t = Vec3::UnitZ().cross(n);
+  const double tol = 1e-3 * k_phi;  // first order in phi
+  EXPECT_LT((m.du_centers - (k_sat + k_core) * k_phi * t).norm(), tol);
+  EXPECT_LT(m.du_rigid.norm(), tol);
+  EXPECT_LT((m.du_roll - k_sat * k_phi * t).norm(), tol);
+  EXPECT_LT((m.migration_p - k_sat * k_phi * t).norm(), tol);
+  EXPECT_LT((m.measured_migration_p - k_sat * k_phi * t).norm(), tol);
+  const Vec3 branch = k_offset * Vec3::UnitX() + (k_sat + k_core) * n;
+  EXPECT_LT((m.branch - branch).norm(), 1e-12);
+  const Eigen::Matrix3d E = Vec3(-1e-4, 5e-5, 5e-5).asDiagonal();
+  EXPECT_LT((m.du_ideal - E * branch).norm(), 1e-6 * (E * branch).norm());
+  // A member index the shape lacks is refused, naming the dataset.
+  try {
+    (void)members.unit(0, 7);
+    ADD_FAILURE() << "member 7 accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("/shapes/sphere_offset"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GtKinematics, RunsOnClusterFiles) {
+  fixture::write_triax(scratch("rolling_clusters_app.h5"), rolling_clusters());
+  const auto r = run_program("gt-kinematics -i rolling_clusters_app.h5 -o kinematics_clusters.h5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::File f = io::open_checked(scratch("kinematics_clusters.h5").string(), {"graintrace.kinematics"});
+  EXPECT_EQ(f.root().read<std::int64_t>("pairs/accepted"), (std::vector<std::int64_t>{1}));
 }
 
 TEST(GtKinematics, PureRollingStatistics) {

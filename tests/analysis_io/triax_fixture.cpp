@@ -200,7 +200,16 @@ void write_triax(const std::filesystem::path& path, const TriaxFixture& f) {
   io::stamp(root, io::schema("graintrace.triax"), "triax_fixture", "test");
   io::ParticleData particles;
   particles.shapes = io::ShapeTable::single_sphere();
+  if (!f.cluster.empty()) {
+    particles.shapes.name.push_back("cluster");
+    for (const auto& m : f.cluster) {
+      particles.shapes.sphere_center.insert(particles.shapes.sphere_center.end(), {m[0], m[1], m[2]});
+      particles.shapes.sphere_radius.push_back(m[3]);
+    }
+    particles.shapes.sphere_offset.push_back(static_cast<std::int64_t>(particles.shapes.sphere_radius.size()));
+  }
   particles.resize(f.particles);
+  if (!f.cluster.empty()) particles.species.assign(f.particles, 1);
   for (std::size_t i = 0; i < f.particles; ++i) {
     particles.id[i] = static_cast<std::int64_t>(i);
     particles.radius[i] = 0.5;

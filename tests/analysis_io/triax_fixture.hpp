@@ -71,9 +71,14 @@ struct FixtureTrack {
   std::vector<std::uint8_t> sliding;
 };
 
+/// One member sphere of a crafted shape, unit size: centre (x, y, z) and radius.
+using FixtureMember = std::array<double, 4>;
+
 /// A whole triax file.
 struct TriaxFixture {
   std::size_t particles = 8;                   ///< ids 0..particles-1 in the final state
+  /// When not empty, every particle is this shape (species 1, named "cluster"); else spheres.
+  std::vector<FixtureMember> cluster;
   double box = 10.0;                           ///< reference cube edge, m
   double final_strain = -0.01;                 ///< eps11 of the final state
   std::vector<FixtureInitial> initial;

@@ -10,11 +10,14 @@ add_dependencies(graintrace_pipeline_tests gt-run gt-fake-stage)
 gtest_discover_tests(graintrace_pipeline_tests TEST_PREFIX "pipeline." DISCOVERY_TIMEOUT 30
                      PROPERTIES TIMEOUT 60)
 
-# The emitted Makefile with the real stages on a tiny scene (h5diff from hdf5-tools).
+# The emitted Makefile with the real stages on a tiny scene (h5diff from hdf5-tools), and the
+# manifests in pipelines/ checked by the driver against the real programs.
 add_executable(graintrace_pipeline_make_tests make_stages_test.cpp driver_harness.cpp)
 target_link_libraries(graintrace_pipeline_make_tests PRIVATE GTest::gtest_main graintrace_warnings)
-target_compile_definitions(graintrace_pipeline_make_tests PRIVATE GT_BIN_DIR="$<TARGET_FILE_DIR:gt-run>")
-add_dependencies(graintrace_pipeline_make_tests gt-run gt-pack gt-compact gt-triax gt-xdmf)
+target_compile_definitions(graintrace_pipeline_make_tests PRIVATE GT_BIN_DIR="$<TARGET_FILE_DIR:gt-run>"
+                           GT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(graintrace_pipeline_make_tests gt-run gt-pack gt-compact gt-triax gt-xdmf gt-journal gt-kinematics
+                 gt-graph gt-report gt-compare gt-lammps)
 gtest_discover_tests(graintrace_pipeline_make_tests TEST_PREFIX "pipeline." DISCOVERY_TIMEOUT 30
                      PROPERTIES TIMEOUT 300)
 

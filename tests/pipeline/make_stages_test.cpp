@@ -66,4 +66,21 @@ TEST(MakeStages, TinySceneUnderMakeEqualsGtRun) {
 }
 
 }  // namespace
+// Every manifest shipped in pipelines/ is one gt-run accepts with the real programs: its
+// stages and inputs resolve and every parameter is one its program knows, of the right type
+// and range (--dry-run asks each program's --check). A manifest a program change broke fails
+// here, not in a user's first run.
+TEST(ShippedManifests, PassTheDriversChecks) {
+  std::size_t checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(GT_SOURCE_DIR) / "pipelines")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    Sandbox box;
+    const auto result = run_driver(box.dir(), {entry.path().string(), "--run-dir", "run", "--dry-run"});
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    ++checked;
+  }
+  EXPECT_GE(checked, 4u);
+}
+
 }  // namespace graintrace::pipeline::test

@@ -367,12 +367,16 @@ TEST(Programs, DamagedCheckpointIsNamedAndNoResumeStartsOver) {
   EXPECT_TRUE(fs::exists(work_dir() / "d.h5"));
 }
 
-// A small scene of the paper's second assembly through gt-pack, gt-compact and gt-triax: 200
-// octahedral 7-sphere clusters packed loose (no member overlaps), compacted by the servo to
-// 100 kPa and sheared a short way. The state carries the shape table and member contacts
-// (/contacts/sub_sphere); the journal of member contacts balances (initial + created - broken
-// = final), and contact tracks (sphere-only so far) are refused with the key named.
-TEST(Programs, ClusterSceneRunsThroughPackCompactAndTriax) {
+// A small scene of the paper's second assembly through every stage: 200 octahedral 7-sphere
+// clusters packed loose (no member overlaps), compacted by the servo to 100 kPa and sheared a
+// short way. The state carries the shape table and member contacts (/contacts/sub_sphere);
+// the journal of member contacts balances (initial + created - broken = final); contact tracks
+// (Figs. 5-6, sphere contacts as in the paper) are refused with the key named. Then gt-journal
+// (both Table 2 populations: a neighbour pair is created only with one of its contacts, so its
+// creations are at most the contacts'), gt-kinematics (Table 1 from member contacts), gt-graph
+// (one edge per particle pair), gt-report (the sphere-cluster columns of the paper beside
+// ours) and gt-xdmf (one vertex per member sphere).
+TEST(Programs, ClusterSceneRunsThroughEveryStage) {
   ASSERT_EQ(run("gt-pack --set shape=cluster7 --set count=200 --set solid_fraction=0.3 --set seed=3 -o k200.h5")
                 .exit_code,
             0);
@@ -392,7 +396,8 @@ TEST(Programs, ClusterSceneRunsThroughPackCompactAndTriax) {
     EXPECT_TRUE(std::any_of(subs.begin(), subs.end(), [](std::int32_t s) { return s > 0; }));
     EXPECT_TRUE(std::all_of(subs.begin(), subs.end(), [](std::int32_t s) { return s >= 0 && s < 7; }));
   }
-  r = run("gt-triax -i kc200.h5 -o kt200.h5 --threads 1 --set final_strain=0.0005 --set track_count=0");
+  r = run("gt-triax -i kc200.h5 -o kt200.h5 --threads 1 --set final_strain=0.0005 --set track_count=0 "
+          "--set snapshot_strains=[0.0,0.0001,0.0003]");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const io::File file = io::open_checked((work_dir() / "kt200.h5").string(), {"graintrace.triax"});
   const io::Group root = file.root();
@@ -409,4 +414,49 @@ TEST(Programs, ClusterSceneRunsThroughPackCompactAndTriax) {
   r = run("gt-triax -i kc200.h5 -o kx200.h5 --threads 1 --set final_strain=0.0005");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("track_count"), std::string::npos) << r.err;
+
+  r = run("gt-journal -i kt200.h5 -o kj200.h5 --set strong_reference_strain=0.0001");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  {
+    const io::File j = io::open_checked((work_dir() / "kj200.h5").string(), {"graintrace.journal"});
+    const auto contacts_created = j.root().read<std::int64_t>("contacts/rates/created");
+    const auto neighbours_created = j.root().read<std::int64_t>("neighbours/rates/created");
+    ASSERT_EQ(contacts_created.size(), neighbours_created.size());
+    std::int64_t c = 0, n = 0;
+    for (std::size_t k = 0; k < contacts_created.size(); ++k) {
+      EXPECT_LE(neighbours_created[k], contacts_created[k]) << "interval " << k;
+      c += contacts_created[k];
+      n += neighbours_created[k];
+    }
+    EXPECT_GT(n, 0);
+    EXPECT_LT(n, c);  // clusters touch at several members: some contacts join pairs already neighbours
+  }
+  r = run("gt-kinematics -i kt200.h5 -o kk200.h5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  {
+    const io::File k = io::open_checked((work_dir() / "kk200.h5").string(), {"graintrace.kinematics"});
+    const auto accepted = k.root().read<std::int64_t>("pairs/accepted");
+    ASSERT_FALSE(accepted.empty());
+    EXPECT_GT(accepted.back(), 50);
+  }
+  r = run("gt-graph -i kt200.h5 -o kg200.h5 --set chi_strains=[0.0001,0.0003] --set chain_reference_strain=0.0001");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run("gt-report -i kc200.h5 -i kt200.h5 -i kj200.h5 -i kk200.h5 -i kg200.h5 -o kr200/index.html");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  {
+    std::ifstream in(work_dir() / "kr200" / "measures.yaml");
+    const std::string measures((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const char* key : {"shape: clusters", "key: table2.neighbours.", "paper: table1.small.centers_t.clusters",
+                            "paper: table2.contacts.", "paper: fig9.std_chi_d1.clusters"})
+      EXPECT_NE(measures.find(key), std::string::npos) << key << " not in measures.yaml";
+  }
+  r = run("gt-xdmf -i kt200.h5 -o kx200/triax.xdmf");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  {
+    const io::File x = io::File::open_read(work_dir() / "kx200" / "triax.xdmf.h5");
+    const auto radius = x.root().read<double>("final/member_radius");
+    EXPECT_EQ(radius.size(), 7u * 200u);
+    const auto id = x.root().read<std::int64_t>("final/member_particle_id");
+    EXPECT_EQ(std::count(id.begin(), id.end(), id.front()), 7);
+  }
 }

@@ -220,7 +220,7 @@ std::vector<TrackKinematics> analyse_tracks(const io::File& file, analysis::Roll
 KinematicsResult analyse_triax_kinematics(const std::filesystem::path& triax_path,
                                           const KinematicsStageOptions& options) {
   const io::File file = io::open_checked(triax_path.string(), {"graintrace.triax"});
-  require_spheres(file, "gt-kinematics");
+  const MemberRadii members = MemberRadii::read(file);
   const auto snapshots = list_snapshots(file);
   auto pairs = snapshot_pairs(snapshots);
   if (!options.pairs.empty()) {
@@ -237,7 +237,7 @@ KinematicsResult analyse_triax_kinematics(const std::filesystem::path& triax_pat
   for (const auto& pair : pairs) {
     const Snapshot a = read_snapshot(file, pair.a.name);
     const Snapshot b = read_snapshot(file, pair.b.name);
-    const PairSteps steps = pair_contact_steps(a, b, options.rolling);
+    const PairSteps steps = pair_contact_steps(a, b, members, options.rolling);
     // A pair is classed by its midpoint strain, so a snapshot that lands a few 1e-9 past its
     // scheduled strain cannot move it across the limit; pairs inside the start-up transient
     // (the first increment from rest) are analysed alone but not pooled.

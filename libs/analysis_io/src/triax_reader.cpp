@@ -144,26 +144,59 @@ double final_strain(const io::File& file) {
   return std::log(edges[0] / reference[0]);
 }
 
-void require_spheres(const io::File& file, const std::string& what) {
+MemberRadii MemberRadii::read(const io::File& file) {
   const io::Group root = file.root();
+  MemberRadii m;
+  m.file_ = file.name();
+  const auto id = root.read<std::int64_t>("/particles/all/id");
   const auto species = root.read<std::int32_t>("/particles/all/species");
   const auto names = root.read_strings("/shapes/name");
-  const auto offset = root.read<std::int64_t>("/shapes/sphere_offset");
+  m.offset_ = root.read<std::int64_t>("/shapes/sphere_offset");
+  m.radius_ = root.read<double>("/shapes/sphere_radius");
   const auto center = root.read<double>("/shapes/sphere_center");
-  const auto radius = root.read<double>("/shapes/sphere_radius");
+  if (species.size() != id.size())
+    throw bad_input(m.file_ + ": dataset /particles/all/species has " + std::to_string(species.size()) +
+                    " rows, expected " + std::to_string(id.size()) + " as /particles/all/id");
+  if (m.offset_.size() != names.size() + 1 || m.offset_.front() != 0 ||
+      m.offset_.back() != static_cast<std::int64_t>(m.radius_.size()) || center.size() != 3 * m.radius_.size())
+    throw bad_input(m.file_ + ": dataset /shapes/sphere_offset: expected " + std::to_string(names.size() + 1) +
+                    " offsets from 0 to " + std::to_string(m.radius_.size()) + " matching /shapes/sphere_center");
+  for (std::size_t s = 0; s + 1 < m.offset_.size(); ++s)
+    if (!(m.offset_[s + 1] > m.offset_[s]))
+      throw bad_input(m.file_ + ": dataset /shapes/sphere_offset: shape " + std::to_string(s) + " has no members");
+  for (double r : m.radius_)
+    if (!(r > 0) || !std::isfinite(r))
+      throw bad_input(m.file_ + ": dataset /shapes/sphere_radius: member radii must be positive and finite");
   std::vector<std::uint8_t> used(names.size(), 0);
-  for (auto s : species)
-    if (s >= 0 && static_cast<std::size_t>(s) < used.size()) used[static_cast<std::size_t>(s)] = 1;
-  for (std::size_t s = 0; s < used.size(); ++s) {
-    if (!used[s] || s + 1 >= offset.size()) continue;
-    const auto k = static_cast<std::size_t>(offset[s]);
-    const bool sphere = offset[s + 1] - offset[s] == 1 && 3 * k + 2 < center.size() && k < radius.size() &&
-                        std::abs(center[3 * k]) + std::abs(center[3 * k + 1]) + std::abs(center[3 * k + 2]) < 1e-12 &&
-                        std::abs(radius[k] - 1.0) < 1e-12;
-    if (!sphere)
-      throw bad_input(file.name() + ": dataset /shapes/name: shape '" + names[s] + "' is not a sphere; " + what +
-                      " handles spheres only (sphere-cluster kinematics is not implemented)");
+  for (std::size_t i = 0; i < id.size(); ++i) {
+    if (species[i] < 0 || static_cast<std::size_t>(species[i]) >= names.size())
+      throw bad_input(m.file_ + ": dataset /particles/all/species: row " + std::to_string(i) + " names shape " +
+                      std::to_string(species[i]) + ", expected 0.." + std::to_string(names.size() - 1));
+    used[static_cast<std::size_t>(species[i])] = 1;
+    m.species_.emplace(id[i], species[i]);
   }
+  for (std::size_t s = 0; s < used.size(); ++s) {
+    if (!used[s]) continue;
+    const auto k = static_cast<std::size_t>(m.offset_[s]);
+    const bool sphere = m.offset_[s + 1] - m.offset_[s] == 1 &&
+                        std::abs(center[3 * k]) + std::abs(center[3 * k + 1]) + std::abs(center[3 * k + 2]) < 1e-12 &&
+                        std::abs(m.radius_[k] - 1.0) < 1e-12;
+    m.spheres_only_ = m.spheres_only_ && sphere;
+  }
+  return m;
+}
+
+double MemberRadii::unit(std::int64_t id, std::int32_t sub) const {
+  const auto it = species_.find(id);
+  if (it == species_.end())
+    throw bad_input(file_ + ": dataset /particles/all/id: a contact names particle " + std::to_string(id) +
+                    ", which is not in the file");
+  const auto s = static_cast<std::size_t>(it->second);
+  const std::int64_t members = offset_[s + 1] - offset_[s];
+  if (sub < 0 || sub >= members)
+    throw bad_input(file_ + ": dataset /shapes/sphere_offset: a contact names member " + std::to_string(sub) +
+                    " of particle " + std::to_string(id) + ", whose shape has " + std::to_string(members));
+  return radius_[static_cast<std::size_t>(offset_[s] + sub)];
 }
 
 std::vector<analysis::JournalEvent> read_initial_contacts(const io::File& file, double start_strain) {
@@ -273,7 +306,8 @@ std::vector<Vec3> rotation_increments(const Snapshot& a, const Snapshot& b) {
   return dtheta;
 }
 
-PairSteps pair_contact_steps(const Snapshot& a, const Snapshot& b, analysis::RollingConvention rolling) {
+PairSteps pair_contact_steps(const Snapshot& a, const Snapshot& b, const MemberRadii& members,
+                             analysis::RollingConvention rolling) {
   std::map<ContactKey, std::size_t> in_b;
   for (std::size_t k = 0; k < b.contacts.size(); ++k) in_b.emplace(key_of(b.contacts[k]), k);
   const std::vector<Vec3> du = displacements(a, b);
@@ -294,8 +328,8 @@ PairSteps pair_contact_steps(const Snapshot& a, const Snapshot& b, analysis::Rol
     s.center_p = a.position[p];
     s.center_q = a.position[q];
     s.image_shift = a.cell * Vec3(ca.image[0], ca.image[1], ca.image[2]);
-    s.radius_p = a.radius[p];
-    s.radius_q = a.radius[q];
+    s.radius_p = a.radius[p] * members.unit(ca.particle_id[0], ca.sub_sphere[0]);
+    s.radius_q = a.radius[q] * members.unit(ca.particle_id[1], ca.sub_sphere[1]);
     s.du_p = du[p];
     s.du_q = du[q];
     s.dtheta_p = dtheta[p];

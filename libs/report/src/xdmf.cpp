@@ -11,7 +11,9 @@
 #include "graintrace/core/error.hpp"
 #include "graintrace/io/atomic.hpp"
 #include "graintrace/io/provenance.hpp"
+#include "graintrace/io/particles.hpp"
 #include "graintrace/io/schema.hpp"
+#include "graintrace/io/shapes.hpp"
 #include "graintrace/report/document.hpp"
 
 namespace graintrace::report {
@@ -54,7 +56,7 @@ std::string field(const std::string& name, const std::string& number, const std:
 struct Frame {
   std::string name;         // snapshot name, or "final"
   std::string side_group;   // its group in the sidecar
-  std::string positions, radius, velocity, angular_velocity, id;  // datasets in the triax file
+  std::string positions, radius, velocity, angular_velocity, id, orientation;  // datasets in the triax file
   std::string pairs, image, normal_force, tangential_force, sliding, edges;
   double strain = 0, time = 0;  // eps11, s
   std::int64_t step = 0;
@@ -234,14 +236,15 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
   for (const auto& info : snapshots) {
     const std::string g = "/snapshots/" + info.name + "/";
     frames.push_back({info.name, "snapshots/" + info.name, g + "position", g + "radius", g + "velocity",
-                      g + "angular_velocity", g + "id", g + "contact_particle_id", g + "contact_image",
+                      g + "angular_velocity", g + "id", g + "orientation", g + "contact_particle_id", g + "contact_image",
                       g + "contact_normal_force", g + "contact_tangential_force", g + "contact_sliding", g + "edges",
                       info.strain, info.time, info.step});
   }
   {
     const io::Group sim = root.open_group("simulation");
     Frame last{"final", "final", "/particles/all/position", "/particles/all/radius", "/particles/all/velocity",
-               "/particles/all/angular_velocity", "/particles/all/id", "/contacts/particle_id", "/contacts/image",
+               "/particles/all/angular_velocity", "/particles/all/id", "/particles/all/orientation",
+               "/contacts/particle_id", "/contacts/image",
                "/contacts/normal_force", "/contacts/tangential_force", "/contacts/sliding", "/particles/all/box/edges",
                0.0, sim.real_attribute("time"), sim.integer_attribute("step")};
     // eps11 = ln(H11 / H0_11), the triax schema's log strain, from the final box.
@@ -254,8 +257,17 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
     }
   }
 
+  // Sphere clusters: the particles grid draws every member sphere (centre x + R(q) r s_k,
+  // radius r a_k, in the shape's principal frame as the engine moves it), from the sidecar.
+  const io::ParticleData final_particles = io::read_particles(root);
+  const geom::ShapeTable shapes = io::shape_table(final_particles.shapes, triax_path.string());
+  const bool members = !shapes.spheres_only();
+  std::unordered_map<std::int64_t, std::int32_t> species_of;
+  for (std::size_t k = 0; k < final_particles.size(); ++k) species_of.emplace(final_particles.id[k], final_particles.species[k]);
+  summary.member_spheres = members;
+
   struct Counts {
-    std::size_t particles = 0, contacts = 0, nodes = 0;
+    std::size_t particles = 0, contacts = 0, nodes = 0, vertices = 0;
   };
   std::vector<Counts> counts;
   {
@@ -319,16 +331,52 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
           for (int j = 0; j < 3; ++j) x += f[static_cast<std::size_t>(j)] * edges[static_cast<std::size_t>(3 * j + i)];
           box.push_back(x);
         }
-      std::vector<std::int64_t> points(ids.size());
-      for (std::size_t k = 0; k < points.size(); ++k) points[k] = static_cast<std::int64_t>(k);
       const io::Group s = frame.name == "final" && frame.side_group == "final" ? side_root.create_group("final")
                                                                                : side_snapshots.create_group(frame.name);
+      std::size_t vertices = ids.size();
+      if (members) {
+        const auto radius = root.read<double>(frame.radius);
+        const auto orientation = root.read<double>(frame.orientation);
+        const auto velocity = root.read<double>(frame.velocity);
+        const auto spin = root.read<double>(frame.angular_velocity);
+        std::vector<double> m_position, m_radius, m_velocity, m_spin;
+        std::vector<std::int64_t> m_id, m_member;
+        for (std::size_t k = 0; k < ids.size(); ++k) {
+          const auto it = species_of.find(ids[k]);
+          if (it == species_of.end())
+            throw bad_input(triax_path.string() + ": " + frame.id + " names particle " + std::to_string(ids[k]) +
+                            ", which is not in /particles/all/id");
+          const geom::Quat q(orientation[4 * k], orientation[4 * k + 1], orientation[4 * k + 2], orientation[4 * k + 3]);
+          const geom::Vec3 x(position[3 * k], position[3 * k + 1], position[3 * k + 2]);
+          const auto& body = shapes.body(it->second).members;
+          for (std::size_t j = 0; j < body.size(); ++j) {
+            const geom::Vec3 c = x + q.normalized() * (body[j].centre * radius[k]);
+            m_position.insert(m_position.end(), {c[0], c[1], c[2]});
+            m_radius.push_back(body[j].radius * radius[k]);
+            m_velocity.insert(m_velocity.end(), velocity.begin() + 3 * static_cast<std::ptrdiff_t>(k),
+                              velocity.begin() + 3 * static_cast<std::ptrdiff_t>(k) + 3);
+            m_spin.insert(m_spin.end(), spin.begin() + 3 * static_cast<std::ptrdiff_t>(k),
+                          spin.begin() + 3 * static_cast<std::ptrdiff_t>(k) + 3);
+            m_id.push_back(ids[k]);
+            m_member.push_back(static_cast<std::int64_t>(j));
+          }
+        }
+        vertices = m_radius.size();
+        s.write("member_position", m_position, {vertices, 3}, "m");
+        s.write("member_radius", m_radius, {vertices}, "m");
+        s.write("member_velocity", m_velocity, {vertices, 3}, "m s-1");
+        s.write("member_angular_velocity", m_spin, {vertices, 3}, "rad s-1");
+        s.write("member_particle_id", m_id, {vertices}, "");
+        s.write("member_index", m_member, {vertices}, "");
+      }
+      std::vector<std::int64_t> points(vertices);
+      for (std::size_t k = 0; k < points.size(); ++k) points[k] = static_cast<std::int64_t>(k);
       s.write("nodes", nodes, {nodes.size() / 3, 3}, "m");
       s.write("connectivity", connectivity, {q, 2}, "");
       s.write("point_connectivity", points, {points.size()}, "");
       s.write("cell_nodes", box, {8, 3}, "m");
       s.write("normal_force_ratio", ratio, {q}, "");
-      counts.push_back({ids.size(), q, nodes.size() / 3});
+      counts.push_back({ids.size(), q, nodes.size() / 3, vertices});
       summary.contacts += q;
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -378,18 +426,25 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
   x += "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const Frame& frame = frames[k];
-    const std::string p = std::to_string(counts[k].particles);
+    const std::string p = std::to_string(counts[k].vertices);
     if (counts[k].particles == 0) continue;
+    // Spheres: the triax file's arrays in place; clusters: the sidecar's member arrays.
+    auto source = [&](const std::string& sphere_path, const std::string& member_dataset) {
+      return members ? side_path(k, member_dataset) : triax_ref + ":" + sphere_path;
+    };
     x += open_step(k, "particles");
     x += "          <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + p + "\" NodesPerElement=\"1\">\n" +
          data_item({p, "Int", 8, side_path(k, "point_connectivity")}, in) + "          </Topology>\n";
-    x += "          <Geometry GeometryType=\"XYZ\">\n" + data_item({p + " 3", "Float", 8, triax_ref + ":" + frame.positions}, in) +
-         "          </Geometry>\n";
-    x += attribute("radius", "Scalar", "Node", {p, "Float", 8, triax_ref + ":" + frame.radius}, "          ");
-    x += attribute("velocity", "Vector", "Node", {p + " 3", "Float", 8, triax_ref + ":" + frame.velocity}, "          ");
-    x += attribute("angular_velocity", "Vector", "Node", {p + " 3", "Float", 8, triax_ref + ":" + frame.angular_velocity},
+    x += "          <Geometry GeometryType=\"XYZ\">\n" +
+         data_item({p + " 3", "Float", 8, source(frame.positions, "member_position")}, in) + "          </Geometry>\n";
+    x += attribute("radius", "Scalar", "Node", {p, "Float", 8, source(frame.radius, "member_radius")}, "          ");
+    x += attribute("velocity", "Vector", "Node", {p + " 3", "Float", 8, source(frame.velocity, "member_velocity")},
                    "          ");
-    x += attribute("id", "Scalar", "Node", {p, "Int", 8, triax_ref + ":" + frame.id}, "          ");
+    x += attribute("angular_velocity", "Vector", "Node",
+                   {p + " 3", "Float", 8, source(frame.angular_velocity, "member_angular_velocity")}, "          ");
+    x += attribute("id", "Scalar", "Node", {p, "Int", 8, source(frame.id, "member_particle_id")}, "          ");
+    if (members)
+      x += attribute("member", "Scalar", "Node", {p, "Int", 8, side_path(k, "member_index")}, "          ");
     x += step_fields(k) + "      </Grid>\n";
   }
   x += "    </Grid>\n";

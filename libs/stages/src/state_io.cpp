@@ -4,6 +4,7 @@
 #include <graintrace/core/error.hpp>
 #include <graintrace/io/particles.hpp>
 #include <graintrace/io/schema.hpp>
+#include <graintrace/io/shapes.hpp>
 
 #include <algorithm>
 #include <numeric>
@@ -20,30 +21,6 @@ geom::Mat3 from_row_major(const std::vector<double>& v) {
   return m;
 }
 
-geom::ShapeTable shape_table(const io::ShapeTable& shapes, const std::string& file) {
-  geom::ShapeTable table;  // holds the unit sphere as shape 0
-  for (std::size_t s = 0; s < shapes.name.size(); ++s) {
-    geom::Shape shape;
-    shape.name = shapes.name[s];
-    for (auto k = shapes.sphere_offset[s]; k < shapes.sphere_offset[s + 1]; ++k) {
-      const auto u = static_cast<std::size_t>(k);
-      shape.spheres.push_back({geom::Vec3(shapes.sphere_center[3 * u], shapes.sphere_center[3 * u + 1],
-                                          shapes.sphere_center[3 * u + 2]),
-                               shapes.sphere_radius[u]});
-    }
-    if (s == 0) {
-      if (!shape.is_sphere())
-        throw bad_input(file + ": dataset /shapes: shape 0 is '" + shape.name + "'; shape 0 must be the unit sphere");
-      continue;
-    }
-    try {
-      table.add(std::move(shape));
-    } catch (const Error& e) {
-      throw bad_input(file + ": dataset /shapes: shape " + std::to_string(s) + ": " + e.what());
-    }
-  }
-  return table;
-}
 
 }  // namespace
 
@@ -61,7 +38,7 @@ Scene read_scene(const std::string& path) {
   Scene scene;
   scene.kind = io::read_stamp(file).name;
   dem::System& system = scene.system;
-  system.shapes = shape_table(data.shapes, path);
+  system.shapes = io::shape_table(data.shapes, path);
   system.density = data.density;
   const geom::Mat3 lattice = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data.cell.data());
   if (!(lattice.determinant() > 0)) throw bad_input(path + ": dataset /particles/all/box/edges: cell has no positive volume");

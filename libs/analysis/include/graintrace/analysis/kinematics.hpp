@@ -1,12 +1,20 @@
 // Contact kinematics over one small step (paper, "Grain Motions", Eqs. 1–9, Table 1, Fig. 7).
 // For a contact between particles p and q this file computes the relative motion of the
 // centres (Eq. 2), of the material points at the contact (Eq. 1), the rolling (Eq. 6, with
-// curvature tensors K = (I − n⊗n)/R for spheres), the traversal of the contact across each
-// surface t ds (Eqs. 7–8, and as measured from the contact points before and after), the
-// affine ("ideal") motion L·l dt (Eq. 9) with its normal and tangential parts (Eq. 5), the
-// ξ1–ξ2 frame of Fig. 2c and the temperate-zone latitude test. MotionStatistics accumulates,
-// chunk by chunk, the Table 1 means and standard deviations of each motion divided by
-// |du_ideal,t| and the ξ1 distributions and scatter of Fig. 7.
+// curvature tensors K = (I − n⊗n)/R of the touching spheres), the traversal of the contact
+// across each surface t ds (Eqs. 7–8, and as measured from the contact points before and
+// after), the affine ("ideal") motion L·l dt (Eq. 9) with its normal and tangential parts
+// (Eq. 5), the ξ1–ξ2 frame of Fig. 2c and the temperate-zone latitude test. MotionStatistics
+// accumulates, chunk by chunk, the Table 1 means and standard deviations of each motion
+// divided by |du_ideal,t| and the ξ1 distributions and scatter of Fig. 7.
+//
+// Sphere clusters: a contact is between member spheres of two particles. The centres are the
+// particles' centres of mass, so Eq. 2 is the particles' relative motion, r_p and r_q of
+// Eq. 1 run from them to the contact point and Eq. 9's l = r_p − r_q is the branch between
+// the particles' centres (not along n); the curvature of Eq. 6 is the touching member's.
+// Eq. 1 is the relative motion of the material points at the contact whatever point of
+// each body is taken as its centre, so du_rigid and du_roll are those of the two member
+// spheres seen as bodies of their own (tests/analysis_io/test_kinematics.cpp checks this).
 //
 // Sign convention: n points outward from p (from p towards q); relative motions are those of
 // q relative to p. See README.md for the sign of the rotation term in Eq. 6.
@@ -59,8 +67,10 @@ struct ContactStep {
   Vec3 center_p = Vec3::Zero();        ///< centre of p at the start of the step, m
   Vec3 center_q = Vec3::Zero();        ///< centre of q at the start (as stored), m
   Vec3 image_shift = Vec3::Zero();     ///< H·k: q's image touching p is center_q + image_shift, m
-  double radius_p = 0.0;               ///< radius of p (sphere), m
-  double radius_q = 0.0;               ///< radius of q (sphere), m
+  /// Radius of curvature of p's surface at the contact, m: a sphere's radius, or that of the
+  /// member sphere of a cluster that touches (centres stay the particles' centres).
+  double radius_p = 0.0;
+  double radius_q = 0.0;               ///< the same for q, m
   Vec3 du_p = Vec3::Zero();            ///< centre displacement of p over the step, m
   Vec3 du_q = Vec3::Zero();            ///< centre displacement of q (primary copy), m
   /// du_p, du_q are fluctuations about the affine field (du − L·x dt) instead of totals.

@@ -82,9 +82,27 @@ struct Snapshot {
 
 /// ε11 of the final state: ln(H11 / H0_11) from /particles/all/box/edges and /cell/reference_edges.
 [[nodiscard]] double final_strain(const io::File& file);
-/// Refuses (bad_input) a file whose shapes are not all single spheres (sphere-cluster
-/// kinematics is not implemented in libs/analysis); `what` names the analysis.
-void require_spheres(const io::File& file, const std::string& what);
+/// The surfaces of a file's particles at their contacts: a contact touches member sphere
+/// `sub` of a particle, whose radius is the particle's size times the shape's unit member
+/// radius (/shapes/sphere_radius). For a sphere that is the particle's radius; for a
+/// sphere cluster it is the touching member's, the radius of curvature the rolling of
+/// Eq. 6 needs (K = (I − n⊗n)/R_member). Read from /particles/all/{id, species} and /shapes.
+class MemberRadii {
+ public:
+  [[nodiscard]] static MemberRadii read(const io::File& file);
+  /// Unit radius of member `sub` of particle `id`; bad_input naming the dataset when the id or
+  /// the member is not in the file.
+  [[nodiscard]] double unit(std::int64_t id, std::int32_t sub) const;
+  /// True when every particle is a plain sphere (one member of unit radius at its centre).
+  [[nodiscard]] bool spheres_only() const { return spheres_only_; }
+
+ private:
+  std::string file_;
+  std::unordered_map<std::int64_t, std::int32_t> species_;
+  std::vector<std::int64_t> offset_;
+  std::vector<double> radius_;
+  bool spheres_only_ = true;
+};
 
 /// Contacts at the start of loading (/journal/initial) as `created` records, counts per
 /// particle taken from the list itself, plus `became_strong` records for the strong ones.
@@ -106,8 +124,11 @@ struct PairSteps {
   std::vector<std::size_t> contact_row;       ///< row in a.contacts of each step
   std::size_t unmatched = 0;                  ///< contacts of a absent from b
 };
-/// Builds the steps of every contact of a that b still has (same ids and sub-spheres).
-[[nodiscard]] PairSteps pair_contact_steps(const Snapshot& a, const Snapshot& b,
+/// Builds the steps of every contact of a that b still has (same ids and sub-spheres). The
+/// centres are the particles' (for a cluster, its centre of mass: Eqs. 1, 2 and 9 with r_p,
+/// r_q from the particle centres to the contact point); each step's radii are those of the
+/// touching members (`members`), so Eq. 6 uses the surface's curvature at the contact.
+[[nodiscard]] PairSteps pair_contact_steps(const Snapshot& a, const Snapshot& b, const MemberRadii& members,
                                            analysis::RollingConvention rolling = analysis::RollingConvention::geometric);
 
 /// Contact graph of a snapshot with node k = particle node_ids[k]; contacts of particles not

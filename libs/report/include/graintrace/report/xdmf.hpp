@@ -28,7 +28,11 @@
 // crosses the periodic boundary (x_second + H n), and `connectivity` = row indices into
 // `nodes` (ids mapped to rows, so any row order works), so contact lines stay short;
 // `point_connectivity` is 0..P-1 and `cell_nodes` the 8 corners of the cell; the final
-// state's arrays are under /final.
+// state's arrays are under /final. A scene of sphere clusters draws every member sphere: the
+// particles grid then has one vertex per member, from the sidecar's member_position (x +
+// R(q) r s_k, the members in the shape's principal frame as the engine moves them),
+// member_radius, the particle's velocities and id repeated per member, and member_index;
+// contact lines still join the particles' centres.
 #pragma once
 #include <filesystem>
 #include <string>
@@ -48,6 +52,7 @@ struct XdmfSummary {
   std::filesystem::path sidecar;    ///< the helper HDF5 file
   std::filesystem::path script;     ///< the pvpython script (<stem>_paraview.py)
   bool final_state = false;         ///< the final state is the last time step (later than every snapshot)
+  bool member_spheres = false;      ///< sphere clusters: one vertex per member sphere
 };
 
 /// Writes `xdmf`, its sidecar and the pvpython script for the snapshots of `triax`.
