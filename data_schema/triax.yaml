@@ -12,7 +12,12 @@ description: >
   where strong means a normal force above strong_force_ratio x the mean normal force of all
   touching contacts (the mean of the force evaluation before that step's, which is the one
   the kernel judges the step against); crossings are checked every `strong_check_interval`
-  steps. contact_count holds
+  steps. For sphere clusters the strong state is the particle pair's, as the paper's: the
+  pair's total normal force over its member contacts above strong_force_ratio x the mean
+  pair total (normal_force and mean_normal_force of kinds 2 and 3 are then pair totals);
+  those rows name the pair with sub_sphere (-1, -1), a strong pair whose last contact parts
+  crosses to weak (normal_force 0) just before that contact's extinction row, and
+  /journal/initial/strong flags every member contact of a strong pair. contact_count holds
   each particle's number of contacts just after the event. /journal/initial lists the
   contacts touching at the start of loading. /snapshots/<name>: the particles and contacts at
   a listed strain (attribute `strain`) with everything needed for kinematic increments

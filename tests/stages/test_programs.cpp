@@ -16,6 +16,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -397,7 +399,7 @@ TEST(Programs, ClusterSceneRunsThroughEveryStage) {
     EXPECT_TRUE(std::all_of(subs.begin(), subs.end(), [](std::int32_t s) { return s >= 0 && s < 7; }));
   }
   r = run("gt-triax -i kc200.h5 -o kt200.h5 --threads 1 --set final_strain=0.0005 --set track_count=0 "
-          "--set snapshot_strains=[0.0,0.0001,0.0003]");
+          "--set snapshot_strains=[0.0,0.0001,0.0003] --set strong_check_interval=1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const io::File file = io::open_checked((work_dir() / "kt200.h5").string(), {"graintrace.triax"});
   const io::Group root = file.root();
@@ -410,6 +412,57 @@ TEST(Programs, ClusterSceneRunsThroughEveryStage) {
   EXPECT_EQ(initial + created - broken, final_contacts);
   const auto strain = root.read<double>("series/strain");  // rows (eps11, eps22, eps33)
   EXPECT_LE(strain[strain.size() - 3], -0.0005);
+  {
+    // Strong state of clusters is the particle pair's, by its total normal force (the paper):
+    // replaying the journal's pair crossings (sub-spheres -1) from /journal/initial/strong
+    // must give, at the end (checked every step), the pairs whose total over the final
+    // /contacts exceeds the mean pair total (strong_force_ratio 1).
+    using Pair = std::pair<std::int64_t, std::int64_t>;
+    std::set<Pair> strong;
+    const auto initial_id = root.read<std::int64_t>("journal/initial/particle_id");
+    const auto initial_strong = root.read<std::uint8_t>("journal/initial/strong");
+    for (std::size_t k = 0; k < initial_strong.size(); ++k)
+      if (initial_strong[k]) strong.insert({initial_id[2 * k], initial_id[2 * k + 1]});
+    const auto id = root.read<std::int64_t>("journal/particle_id");
+    const auto sub = root.read<std::int32_t>("journal/sub_sphere");
+    std::size_t crossings = 0;
+    for (std::size_t k = 0; k < kind.size(); ++k) {
+      if (kind[k] < 2) continue;
+      ++crossings;
+      EXPECT_EQ(sub[2 * k], -1);
+      EXPECT_EQ(sub[2 * k + 1], -1);
+      const Pair pair{id[2 * k], id[2 * k + 1]};
+      if (kind[k] == 2) {
+        EXPECT_TRUE(strong.insert(pair).second) << "pair strong twice";
+      } else {
+        EXPECT_EQ(strong.erase(pair), 1u) << "pair weak while not strong";
+      }
+    }
+    EXPECT_GT(crossings, 0u);
+    std::map<Pair, double> total;
+    const auto final_id = root.read<std::int64_t>("contacts/particle_id");
+    const auto final_force = root.read<double>("contacts/normal_force");
+    for (std::size_t k = 0; k < final_force.size(); ++k) total[{final_id[2 * k], final_id[2 * k + 1]}] += final_force[k];
+    double mean = 0;
+    for (const auto& [pair, f] : total) mean += f / static_cast<double>(total.size());
+    std::set<Pair> expected;
+    for (const auto& [pair, f] : total)
+      if (f > mean) expected.insert(pair);
+    EXPECT_GT(expected.size(), 10u);
+    EXPECT_EQ(strong, expected);
+  }
+  // The cluster loading (member contacts, pair journal) is the same on 2 threads, and resumes
+  // bit for bit after kill -9.
+  r = run("gt-triax -i kc200.h5 -o kt200x2.h5 --threads 2 --set final_strain=0.0005 --set track_count=0 "
+          "--set snapshot_strains=[0.0,0.0001,0.0003] --set strong_check_interval=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(std::system(("h5diff --exclude-path /provenance " + (work_dir() / "kt200.h5").string() + " " +
+                         (work_dir() / "kt200x2.h5").string() + " > /dev/null")
+                            .c_str()),
+            0)
+      << "1 and 2 threads differ";
+  expect_resume_bit_for_bit("gt-triax", {"-i", "kc200.h5", "--threads", "1", "--set", "final_strain=0.001", "--set",
+                                         "track_count=0", "--set", "strong_check_interval=10"});
   // Tracks follow sphere contacts only: refused, naming the key.
   r = run("gt-triax -i kc200.h5 -o kx200.h5 --threads 1 --set final_strain=0.0005");
   EXPECT_EQ(r.exit_code, 2);

@@ -78,10 +78,13 @@ analysis::JournalResult analyse_triax_journal(const std::filesystem::path& triax
   const io::File file = io::open_checked(triax_path.string(), {"graintrace.triax"});
   const double start_strain = 0.0;
   double end_strain = final_strain(file);
-  analysis::JournalAnalyzer analyzer(options.analysis, start_strain);
+  // Sphere clusters: gt-triax journals the strong state of particle pairs (the paper's rule).
+  analysis::JournalOptions analysis_options = options.analysis;
+  analysis_options.strong_by_pair = !MemberRadii::read(file).spheres_only();
+  analysis::JournalAnalyzer analyzer(analysis_options, start_strain);
   std::size_t events = 0;
   with_file(file.name(), [&] {
-    analyzer.add_initial_contacts(read_initial_contacts(file, start_strain));
+    analyzer.add_initial_contacts(read_initial_contacts(file, start_strain, analysis_options.strong_by_pair));
     events = read_journal(file, options.chunk_rows, [&](std::span<const analysis::JournalEvent> chunk) {
       if (!chunk.empty() && std::abs(chunk.back().strain) > std::abs(end_strain)) end_strain = chunk.back().strain;
       analyzer.add_events(chunk);
@@ -89,6 +92,7 @@ analysis::JournalResult analyse_triax_journal(const std::filesystem::path& triax
   });
   analysis::JournalResult result;
   with_file(file.name(), [&] { result = analyzer.finish(end_strain); });
+  result.strong_by_pair = analysis_options.strong_by_pair;
   spdlog::info("{}: {} journal events, loading to -eps11 = {:.4g}", file.name(), events, 0.0 - end_strain);
   return result;
 }
@@ -101,7 +105,7 @@ void write_journal_file(const std::filesystem::path& path, const analysis::Journ
     summary.set_attribute("strain_end", result.strain_end);
     summary.set_attribute("events", static_cast<std::int64_t>(result.events));
     summary.set_attribute("collision_filter", static_cast<std::int64_t>(options.analysis.collision_filter));
-    summary.set_attribute("strong_by_pair", static_cast<std::int64_t>(options.analysis.strong_by_pair));
+    summary.set_attribute("strong_by_pair", static_cast<std::int64_t>(result.strong_by_pair));
     write_reals(root, "longevity_edges", result.contacts.initial.histogram.edges(), "1");
     write_population(root, "contacts", result.contacts);
     write_population(root, "neighbours", result.neighbours);

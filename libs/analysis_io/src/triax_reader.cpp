@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "graintrace/io/row_reader.hpp"
 #include "graintrace/core/error.hpp"
@@ -199,7 +200,7 @@ double MemberRadii::unit(std::int64_t id, std::int32_t sub) const {
   return radius_[static_cast<std::size_t>(offset_[s] + sub)];
 }
 
-std::vector<analysis::JournalEvent> read_initial_contacts(const io::File& file, double start_strain) {
+std::vector<analysis::JournalEvent> read_initial_contacts(const io::File& file, double start_strain, bool by_pair) {
   const io::Group root = file.root();
   const io::Group group = root.open_group("/journal/initial");
   const auto pid = group.read<std::int64_t>("particle_id");
@@ -225,9 +226,11 @@ std::vector<analysis::JournalEvent> read_initial_contacts(const io::File& file, 
     e.contacts_j = count[e.particle_j];
     events.push_back(e);
   }
+  std::set<std::pair<std::int64_t, std::int64_t>> strong_pairs;
   for (std::size_t k = 0; k < n; ++k)
     if (strong[k]) {
       analysis::JournalEvent e = events[k];
+      if (by_pair && !strong_pairs.insert(std::minmax(e.particle_i, e.particle_j)).second) continue;
       e.kind = analysis::JournalEventKind::became_strong;
       events.push_back(e);
     }

@@ -112,24 +112,52 @@ void Series::read(const io::Group& root) {
 
 Journal::Journal(const dem::System& system, const geom::Mat3& reference_lattice, double strong_force_ratio,
                  std::int64_t strong_check_interval)
-    : system_(system), reference_lattice_(reference_lattice), check_interval_(strong_check_interval) {
+    : system_(system),
+      reference_lattice_(reference_lattice),
+      check_interval_(strong_check_interval),
+      strong_force_ratio_(strong_force_ratio),
+      by_pair_(!system.shapes.spheres_only()) {
   if (check_interval_ < 0) throw bad_input("key 'strong_check_interval': must not be negative");
   for (const auto id : system.particles.id) contacts_of_[id] = 0;
   const auto records = dem::contact_records(system);
   double mean = 0;
   for (const auto& r : records) mean += r.normal_force;
   mean = records.empty() ? 0.0 : mean / static_cast<double>(records.size());
+  const std::map<Key, double> totals = by_pair_ ? pair_totals() : std::map<Key, double>{};
+  double pair_mean = 0;
+  for (const auto& [pair, total] : totals) pair_mean += total / static_cast<double>(totals.size());
   for (const auto& r : records) {
+    const Key key{r.first_id, r.second_id, r.first_sub, r.second_sub};
     ++contacts_of_[r.first_id];
     ++contacts_of_[r.second_id];
     initial_id_.insert(initial_id_.end(), {r.first_id, r.second_id});
     initial_sub_.insert(initial_sub_.end(), {r.first_sub, r.second_sub});
     initial_force_.push_back(r.normal_force);
+    if (by_pair_) {
+      ++pair_contacts_[pair_of(key)];
+      const double total = totals.at(pair_of(key)), threshold = strong_force_ratio * pair_mean;
+      initial_strong_.push_back(total > threshold ? 1 : 0);
+      if (initial_strong_.back() && check_interval_ > 0) strength_[pair_of(key)] = {true, true, total, threshold};
+      continue;
+    }
     initial_strong_.push_back(r.normal_force > strong_force_ratio * mean ? 1 : 0);
-    if (initial_strong_.back() && check_interval_ > 0)
-      strength_[{r.first_id, r.second_id, r.first_sub, r.second_sub}] = {true, true, r.normal_force,
-                                                                           strong_force_ratio * mean};
+    if (initial_strong_.back() && check_interval_ > 0) strength_[key] = {true, true, r.normal_force, strong_force_ratio * mean};
   }
+}
+
+std::map<Journal::Key, double> Journal::pair_totals() const {
+  const dem::ContactStore& c = system_.contacts;
+  const dem::MemberLayout layout = dem::member_layout(system_);
+  const auto& id = system_.particles.id;
+  std::map<Key, double> totals;
+  for (std::size_t pr = 0; pr < c.size(); ++pr) {
+    if (!c.touching(pr)) continue;
+    std::int64_t a = id[static_cast<std::size_t>(layout.body[static_cast<std::size_t>(c.first[pr])])];
+    std::int64_t b = id[static_cast<std::size_t>(layout.body[static_cast<std::size_t>(c.second[pr])])];
+    if (a > b) std::swap(a, b);
+    totals[{a, b, -1, -1}] += c.normal_force[pr];
+  }
+  return totals;
 }
 
 void Journal::append(std::int64_t step, double strain, std::uint8_t kind, const Key& key, double force,
@@ -158,11 +186,26 @@ void Journal::record(std::span<const dem::ContactEvent> events, double strain, d
       case dem::ContactEventKind::created:
         ++contacts_of_[a];
         ++contacts_of_[b];
+        if (by_pair_) ++pair_contacts_[pair_of(key)];
         append(e.step, strain, 0, key, e.normal_force, strong_threshold);
         break;
       case dem::ContactEventKind::broken: {
         --contacts_of_[a];
         --contacts_of_[b];
+        if (by_pair_) {
+          // The pair stays neighbours (and keeps its strong state) while one contact touches.
+          const Key pair = pair_of(key);
+          if (--pair_contacts_[pair] == 0) {
+            pair_contacts_.erase(pair);
+            const auto it = strength_.find(pair);
+            if (it != strength_.end()) {
+              append(e.step, strain, 3, pair, 0.0, it->second.threshold);
+              strength_.erase(it);
+            }
+          }
+          append(e.step, strain, 1, key, e.normal_force, strong_threshold);
+          break;
+        }
         const auto it = strength_.find(key);
         if (it != strength_.end() && it->second.recorded) append(e.step, strain, 3, key, e.normal_force, strong_threshold);
         if (it != strength_.end()) strength_.erase(it);
@@ -171,6 +214,7 @@ void Journal::record(std::span<const dem::ContactEvent> events, double strain, d
       }
       case dem::ContactEventKind::became_strong:
       case dem::ContactEventKind::became_weak: {
+        if (by_pair_) break;  // clusters: the pair's state, judged at check()
         const bool strong = e.kind == dem::ContactEventKind::became_strong;
         if (check_interval_ == 1) {
           // Written at once, but only when it changes the state the journal holds: the kernel's
@@ -195,6 +239,25 @@ void Journal::record(std::span<const dem::ContactEvent> events, double strain, d
 }
 
 void Journal::check() {
+  if (by_pair_) {
+    if (check_interval_ == 0) return;
+    const double strain = log_strain(system_.cell, reference_lattice_)[0];
+    const std::map<Key, double> totals = pair_totals();
+    double mean = 0;
+    for (const auto& [pair, total] : totals) mean += total / static_cast<double>(totals.size());
+    const double threshold = strong_force_ratio_ * mean;
+    for (const auto& [pair, total] : totals) {
+      const auto it = strength_.find(pair);
+      const bool strong = total > threshold, recorded = it != strength_.end();
+      if (strong == recorded) continue;
+      append(system_.step, strain, strong ? 2 : 3, pair, total, threshold);
+      if (strong)
+        strength_[pair] = {true, true, total, threshold};
+      else
+        strength_.erase(it);
+    }
+    return;
+  }
   if (check_interval_ <= 1) return;
   const double strain = log_strain(system_.cell, reference_lattice_)[0];
   for (auto it = strength_.begin(); it != strength_.end();) {
@@ -246,17 +309,20 @@ void Journal::read(const io::Group& root) {
   for (auto& [id, count] : contacts_of_) count = 0;
   for (const auto id : initial_id_) ++contacts_of_[id];
   strength_.clear();
-  for (std::size_t k = 0; k < initial_strong_.size(); ++k)
-    if (initial_strong_[k] && check_interval_ > 0)
-      strength_[{initial_id_[2 * k], initial_id_[2 * k + 1], initial_sub_[2 * k], initial_sub_[2 * k + 1]}] = {
-          true, true, initial_force_[k], 0.0};
+  pair_contacts_.clear();
+  for (std::size_t k = 0; k < initial_strong_.size(); ++k) {
+    const Key key{initial_id_[2 * k], initial_id_[2 * k + 1], initial_sub_[2 * k], initial_sub_[2 * k + 1]};
+    if (by_pair_) ++pair_contacts_[pair_of(key)];
+    if (initial_strong_[k] && check_interval_ > 0) strength_[by_pair_ ? pair_of(key) : key] = {true, true, initial_force_[k], 0.0};
+  }
   for (std::size_t k = 0; k < kind_.size(); ++k) {
     const Key key{particle_id_[2 * k], particle_id_[2 * k + 1], sub_sphere_[2 * k], sub_sphere_[2 * k + 1]};
     const int delta = kind_[k] == 0 ? 1 : kind_[k] == 1 ? -1 : 0;
     contacts_of_[std::get<0>(key)] += delta;
     contacts_of_[std::get<1>(key)] += delta;
+    if (by_pair_ && delta != 0 && (pair_contacts_[pair_of(key)] += delta) == 0) pair_contacts_.erase(pair_of(key));
     if (kind_[k] == 2) strength_[key] = {true, true, normal_force_[k], mean_normal_force_[k]};
-    if (kind_[k] == 1 || kind_[k] == 3) strength_.erase(key);
+    if ((kind_[k] == 1 && !by_pair_) || kind_[k] == 3) strength_.erase(key);
   }
 }
 

@@ -73,8 +73,9 @@ struct JournalOptions {
   std::vector<double> strong_elapsed = {1e-5, 3e-5, 1e-4, 3e-4, 1e-3, 3e-3,
                                         1e-2, 3e-2, 1e-1, 3e-1};
   /// Strong state belongs to the particle pair (sum of its normal forces, as the paper does
-  /// for sphere-clusters): crossing events name the pair, sub-sphere ids are ignored, and a
-  /// strong pair is lost when its last contact parts.
+  /// for sphere-clusters; gt-triax records it so for cluster scenes): crossing events name
+  /// the pair, sub-sphere ids are ignored, and a strong pair is lost when its last contact
+  /// parts. gt-journal sets it from the file's shapes.
   bool strong_by_pair = false;
 };
 
@@ -133,6 +134,7 @@ struct JournalResult {
   PopulationResult neighbours;      ///< particle pairs touching at one contact or more
   StrongPersistence strong;         ///< strong-contact persistence
   std::size_t events = 0;           ///< events consumed, initial contacts excluded
+  bool strong_by_pair = false;      ///< the strong state was the particle pair's (clusters)
 };
 
 /// Streaming journal analysis. Call `add_initial_contacts` (optional, before any event),

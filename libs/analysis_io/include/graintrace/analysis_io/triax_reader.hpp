@@ -105,8 +105,10 @@ class MemberRadii {
 };
 
 /// Contacts at the start of loading (/journal/initial) as `created` records, counts per
-/// particle taken from the list itself, plus `became_strong` records for the strong ones.
-[[nodiscard]] std::vector<analysis::JournalEvent> read_initial_contacts(const io::File& file, double start_strain);
+/// particle taken from the list itself, plus `became_strong` records for the strong ones
+/// (`by_pair`: one per strong particle pair, whose member contacts all carry the flag).
+[[nodiscard]] std::vector<analysis::JournalEvent> read_initial_contacts(const io::File& file, double start_strain,
+                                                                        bool by_pair = false);
 /// Streams /journal in blocks of `chunk_rows` rows to `consume`; returns the events read.
 std::size_t read_journal(const io::File& file, std::size_t chunk_rows,
                          const std::function<void(std::span<const analysis::JournalEvent>)>& consume);

@@ -40,6 +40,14 @@ class Series {
 
 /// The contact journal: every creation, extinction and strong/weak crossing with the strain,
 /// both particles and each particle's contact count just after the event.
+///
+/// Strong state: for spheres that of each contact (normal force above strong_force_ratio x
+/// the mean over contacts, the kernel's crossings). For sphere clusters it is the particle
+/// pair's, as the paper's: the pair's total normal force over its member contacts above
+/// strong_force_ratio x the mean pair total, judged at each check; its crossings name the
+/// pair with sub_sphere (-1, -1), a strong pair whose last contact parts crosses to weak just
+/// before that contact's extinction row, and /journal/initial/strong flags every member
+/// contact of a strong pair.
 class Journal final : public dem::ContactObserver {
  public:
   /// Starts from the contacts touching now (written to /journal/initial). Strong/weak
@@ -65,7 +73,14 @@ class Journal final : public dem::ContactObserver {
   /// A contact: particle ids (first < second) and their members' indices (0 for spheres).
   using Key = std::tuple<std::int64_t, std::int64_t, std::int32_t, std::int32_t>;
   void append(std::int64_t step, double strain, std::uint8_t kind, const Key& key, double force, double threshold);
+  /// Key of the particle pair a contact belongs to (clusters' strong state).
+  [[nodiscard]] static Key pair_of(const Key& contact) { return {std::get<0>(contact), std::get<1>(contact), -1, -1}; }
+  /// Clusters: the total normal force of each touching particle pair now, N.
+  [[nodiscard]] std::map<Key, double> pair_totals() const;
   std::int64_t check_interval_;
+  double strong_force_ratio_;
+  bool by_pair_;                                      ///< sphere clusters: strong state of the particle pair
+  std::map<Key, std::int32_t> pair_contacts_;         ///< clusters: touching member contacts of each pair
   std::unordered_map<std::int64_t, std::int32_t> contacts_of_;  ///< id -> touching contacts now
   struct Strength {
     bool now = false;       ///< strong at the latest event
