@@ -27,7 +27,8 @@ stages:
     outputs: [triax.h5]
     params:
       final_strain: 0.02
-      snapshot_strains: [0.0, 0.0001, 0.005, 0.01, 0.015]
+      # 0.005 % gives a small-strain pair (midpoint below 0.01 %, past the start-up transient).
+      snapshot_strains: [0.0, 0.00005, 0.005, 0.01, 0.015]
       # Contact tracks (Figs. 5-6) follow sphere contacts only, as the paper's do.
       track_count: 0
   journal:
