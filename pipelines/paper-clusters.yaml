@@ -12,9 +12,9 @@
 # makes a packing denser, and a 300-cluster scene at mu 0.6 settles at 0.693, already below
 # the paper's (bench/results/2026-12-16-clusters.md): the compaction therefore runs at the law's
 # friction with no target, and the report sets the void ratio it reaches beside the paper's.
-# A cluster costs about 7 spheres per step and needs a shorter step (its satellites are
-# 0.6 r): expect several times the sphere study's two hours per seed on 2 cores; resume by
-# running the same command again.
+# A cluster costs about 5.6 spheres per step and needs a 0.6x step (its satellites are
+# 0.6 r): about 9x the sphere study's time, some 20-25 h on 2 cores; every long stage
+# checkpoints, so run the same command again to resume.
 pipeline: paper-clusters
 run_dir: runs/paper-clusters
 stages:
