@@ -73,6 +73,13 @@ int main(int argc, char** argv) {
                  "{:.4g} ({} ended); creation rate {:.4g}, separation rate {:.4g}",
                  c.initial.mean, c.initial.median, c.initial.ended, c.initial.censored, c.subsequent.mean,
                  c.subsequent.median, c.subsequent.ended, c.creation_rate, c.separation_rate);
+    if (result.strong_by_pair) {  // clusters: the particle pairs (Table 2's second column) too
+      const auto& n = result.neighbours;
+      spdlog::info("neighbours: initial mean {:.4g} median {:.4g}; subsequent mean {:.4g} median {:.4g}; creation "
+                   "rate {:.4g}, separation rate {:.4g}",
+                   n.initial.mean, n.initial.median, n.subsequent.mean, n.subsequent.median, n.creation_rate,
+                   n.separation_rate);
+    }
     spdlog::info("wrote {} ({:.2f} s)", context.output.string(), wall);
   });
 }

@@ -203,6 +203,93 @@ TEST(GtXdmf, FileWithoutSnapshotsIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(scratch("nosnap_paraview.py")));
 }
 
+// Sphere clusters (issue 10): the particles grid holds one vertex per member sphere, at
+// x + R(q) (r s_k) with radius r a_k, each carrying its particle's id and the member index;
+// contact lines still join the particles' centres. The engine's body frame is the shape's
+// principal frame, which for the isotropic octahedron may relabel its satellites (a symmetry
+// of the shape), so each particle's vertices are matched to the expected set computed here
+// from /shapes, one to one.
+namespace {
+
+std::vector<fixture::FixtureMember> octahedral() {
+  std::vector<fixture::FixtureMember> m{{0, 0, 0, 0.8}};
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {1.0, -1.0}) {
+      fixture::FixtureMember s{0, 0, 0, 0.6};
+      s[static_cast<std::size_t>(axis)] = sign * 0.64;
+      m.push_back(s);
+    }
+  return m;
+}
+
+fixture::TriaxFixture cluster_run() {
+  fixture::TriaxFixture f;
+  f.particles = 2;
+  f.cluster = octahedral();
+  for (const auto& [name, step] : {std::pair<std::string, std::int64_t>{"0a", 100}, {"0b", 110}}) {
+    fixture::FixtureSnapshot s;
+    s.name = name;
+    s.strain = name == "0a" ? -0.001 : -0.0011;
+    s.step = step;
+    s.time = 0.001 * static_cast<double>(step);
+    s.cell = 10.0 * Eigen::Matrix3d::Identity();
+    s.id = {0, 1};
+    s.radius = {0.5, 0.4};
+    s.position = {{2, 2, 2}, {2.9, 2, 2}};
+    s.orientation = {Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized())),
+                     Eigen::Quaterniond::Identity()};
+    fixture::FixtureContact c;
+    c.first = 0;
+    c.second = 1;
+    c.sub_sphere = {1, 2};
+    c.normal_force = 2.0;
+    s.contacts = {c};
+    f.snapshots.push_back(s);
+  }
+  return f;
+}
+
+}  // namespace
+
+TEST(GtXdmf, ClustersAreDrawnAsTheirMemberSpheres) {
+  const auto f = cluster_run();
+  fixture::write_triax(scratch("txc.h5"), f);
+  const auto r = run_program("gt-xdmf -i txc.h5 -o viewc/txc.xdmf");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::File side = io::File::open_read(scratch("viewc/txc.xdmf.h5"));
+  const auto members = octahedral();
+  const auto& snap = f.snapshots[0];
+  const auto position = side.root().read<double>("snapshots/0a/member_position");
+  const auto radius = side.root().read<double>("snapshots/0a/member_radius");
+  const auto id = side.root().read<std::int64_t>("snapshots/0a/member_particle_id");
+  const auto index = side.root().read<std::int64_t>("snapshots/0a/member_index");
+  ASSERT_EQ(radius.size(), 14u);
+  for (std::size_t p = 0; p < 2; ++p) {
+    std::vector<bool> matched(7, false);
+    for (std::size_t k = 0; k < 7; ++k) {
+      const std::size_t v = 7 * p + k;
+      const Eigen::Vector3d at(position[3 * v], position[3 * v + 1], position[3 * v + 2]);
+      std::size_t best = 7;
+      for (std::size_t j = 0; j < 7; ++j) {
+        const Eigen::Vector3d s(members[j][0], members[j][1], members[j][2]);
+        if ((at - (snap.position[p] + snap.orientation[p] * (snap.radius[p] * s))).norm() < 1e-12) best = j;
+      }
+      ASSERT_LT(best, 7u) << "vertex " << v << " is at no member's place";
+      EXPECT_FALSE(matched[best]) << "two vertices at member " << best;
+      matched[best] = true;
+      EXPECT_NEAR(radius[v], snap.radius[p] * members[best][3], 1e-15) << v;
+      EXPECT_EQ(id[v], snap.id[p]);
+      EXPECT_EQ(index[v], static_cast<std::int64_t>(k));
+    }
+  }
+  // The particles grid reads the member arrays; the final state (2 clusters) too.
+  const std::string text = read_text(scratch("viewc/txc.xdmf"));
+  EXPECT_NE(text.find("txc.xdmf.h5:/snapshots/0a/member_position<"), std::string::npos);
+  EXPECT_NE(text.find("txc.xdmf.h5:/final/member_radius<"), std::string::npos);
+  EXPECT_NE(text.find("NumberOfElements=\"14\" NodesPerElement=\"1\""), std::string::npos);
+  EXPECT_EQ(side.root().read<double>("final/member_radius").size(), 14u);
+}
+
 // Issue 14 §2, in ParaView itself (skipped without pvpython): the XDMF opened as the shipped
 // script opens it, every time step checked against what gt-xdmf was given, and the shipped
 // script's screenshot checked for a drawing.
@@ -495,6 +582,22 @@ TEST(GtXdmfParaView, CraftedRunReadsBackAtEveryTimeStepAndTheScriptDraws) {
   steps[1] = {0.11, 0.0011, 0.11, 110, 4, 3, 6, 0.8, 4.0};
   steps[2] = {1.0, 0.01, 1.0, 1000, 8, 0, 0, 0, 0};
   check_in_paraview(pvpython, scratch("pvview"), "pv.xdmf", steps, 0.01);
+}
+
+TEST(GtXdmfParaView, ClusterRunReadsBackAsMemberSpheres) {
+  const std::string pvpython = find_pvpython();
+  if (pvpython.empty())
+    GTEST_SKIP() << "pvpython (ParaView's Python) not found on PATH (or set GT_PVPYTHON): the XDMF was not opened in "
+                    "ParaView (scripts/setup-extras.sh installs it)";
+  fixture::write_triax(scratch("pvc.h5"), cluster_run());
+  ASSERT_EQ(run_program("gt-xdmf -i pvc.h5 -o pvcview/pvc.xdmf").exit_code, 0);
+  // 0a and 0b: 2 clusters = 14 member spheres (largest 0.5 x 0.8), 1 contact; then the final
+  // state: 2 clusters (radius 0.5 in the fixture), no contacts.
+  std::vector<Step> steps(3);
+  steps[0] = {0.1, 0.001, 0.1, 100, 14, 1, 2, 0.4, 2.0};
+  steps[1] = {0.11, 0.0011, 0.11, 110, 14, 1, 2, 0.4, 2.0};
+  steps[2] = {1.0, 0.01, 1.0, 1000, 14, 0, 0, 0.4, 0};
+  check_in_paraview(pvpython, scratch("pvcview"), "pvc.xdmf", steps, 0.002);
 }
 
 #ifdef GT_HAVE_SIMULATION_STAGES
