@@ -73,6 +73,35 @@ TEST(GtCompare, MeanScatterAndBoundsOverTheRuns) {
   EXPECT_TRUE(contains(md1, "— (one run)"));
 }
 
+// The paper's two assemblies side by side: two sphere runs and one cluster run. Each shape
+// is compared with its own column of the paper (the sphere rows with table2.spheres.*, the
+// cluster rows with table2.contacts.*), and the shapes' means stand beside each other.
+TEST(GtCompare, SpheresAndClustersEachAgainstTheirOwnPaperColumn) {
+  write_set("s1/measures.yaml", 22.0, 2.0e-4, 0.03);
+  write_set("s2/measures.yaml", 24.0, 2.5e-4, 0.05);
+  report::MeasureSet clusters;
+  clusters.shape = "clusters";
+  clusters.inputs = {{"triax", std::string(64, 'b')}};
+  clusters.measures = {{"fig3.peak_friction_angle", "peak friction angle φ", "deg", 35.0, "fig3.peak_friction_angle.clusters"},
+                       {"table2.neighbours.creation_rate", "neighbours, creation rate", "1", 400.0,
+                        "table2.neighbours.creation_rate"}};
+  write_text("c1/measures.yaml", report::measures_yaml(clusters));
+  const auto r = run_program("gt-compare -i s1/measures.yaml -i c1/measures.yaml -i s2/measures.yaml -o mixed/index.html");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = read_text(scratch("mixed/index.md"));
+  // Side by side: spheres' mean 23 beside the paper's 22.7, clusters' 35 beside 36.4; a key
+  // only the clusters give has no sphere value.
+  EXPECT_TRUE(contains(md, "| ours: spheres (mean of 2) | paper: spheres | ours: clusters (mean of 1) | paper: clusters |")) << md;
+  EXPECT_TRUE(contains(md, "| peak friction angle φ | fig3.peak_friction_angle | deg | 23 | 22.7 | 35 | 36.4 |")) << md;
+  EXPECT_TRUE(contains(md, "| table2.neighbours.creation_rate | 1 | — | — | 400 | 433 |")) << md;
+  // Per shape: the sphere runs' scatter is theirs alone (sqrt(2) as above, not mixed with 35).
+  EXPECT_TRUE(contains(md, "| s1 | s2 |")) << md;
+  EXPECT_TRUE(contains(md, "| peak friction angle φ | fig3.peak_friction_angle | deg | 22 | 24 | 2 | 23 | 1.41 | 22.7 | 1.01 | — |"))
+      << md;
+  EXPECT_TRUE(contains(md, "| peak friction angle φ | fig3.peak_friction_angle | deg | 35 | 1 | 35 | — (one run) | 36.4 | 0.962 | — |"))
+      << md;
+}
+
 TEST(GtCompare, BadInputNamesFileAndKeyAndWritesNothing) {
   write_set("good/measures.yaml", 22.0, 2e-4, 0.03);
   struct Case {

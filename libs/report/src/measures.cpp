@@ -111,28 +111,43 @@ MeasureSet read_measures(const std::filesystem::path& path) {
   return set;
 }
 
-Document compare_document(const std::vector<MeasureSet>& sets, const std::vector<std::string>& labels,
-                          const std::string& version) {
-  if (sets.empty()) throw bad_input("gt-compare needs at least one measures.yaml (-i)");
-  Document doc;
-  doc.title = "graintrace comparison of " + std::to_string(sets.size()) + " runs";
-  std::string from;
-  for (std::size_t k = 0; k < sets.size(); ++k) from += (k ? ", " : "") + labels[k] + " (" + sets[k].source + ")";
-  doc.subtitle = "Written by gt-compare " + version + " from " + from +
-                 ". Mean and scatter (sample standard deviation, n − 1) are over the runs that give a finite value; the "
-                 "paper's values (shaded) are typed in once, in libs/report/paper_reference.hpp.";
-  // Keys in the order the first set that has them lists them.
+namespace {
+
+// Keys in the order the first set that has them lists them; each set's measures by key.
+struct KeyIndex {
   std::vector<std::string> keys;
   std::map<std::string, const Measure*> first;
-  std::vector<std::map<std::string, const Measure*>> index(sets.size());
-  for (std::size_t s = 0; s < sets.size(); ++s)
-    for (const auto& m : sets[s].measures) {
-      index[s][m.key] = &m;
-      if (first.emplace(m.key, &m).second) keys.push_back(m.key);
+  std::vector<std::map<std::string, const Measure*>> by_set;
+  explicit KeyIndex(const std::vector<const MeasureSet*>& sets) : by_set(sets.size()) {
+    for (std::size_t s = 0; s < sets.size(); ++s)
+      for (const auto& m : sets[s]->measures) {
+        by_set[s][m.key] = &m;
+        if (first.emplace(m.key, &m).second) keys.push_back(m.key);
+      }
+  }
+  // The finite values of `key` over the sets, and its mean (NaN: none).
+  [[nodiscard]] std::vector<double> finite(const std::string& key) const {
+    std::vector<double> out;
+    for (const auto& set : by_set) {
+      const auto it = set.find(key);
+      if (it != set.end() && std::isfinite(it->second->value)) out.push_back(it->second->value);
     }
-  std::set<std::string> shapes;
-  for (const auto& s : sets) shapes.insert(s.shape);
-  Table t{"Each run's value, their mean and scatter, and the paper's", {"measure", "key", "unit"}, {}, {false, false, false}, ""};
+    return out;
+  }
+};
+
+double mean_of(const std::vector<double>& v) {
+  if (v.empty()) return k_nan;
+  double mean = 0;
+  for (double x : v) mean += x;
+  return mean / static_cast<double>(v.size());
+}
+
+// Every run's value, their mean and scatter, and the paper's, for runs of one shape.
+Table runs_table(const std::vector<const MeasureSet*>& sets, const std::vector<std::string>& labels,
+                 const std::string& title) {
+  const KeyIndex index(sets);
+  Table t{title, {"measure", "key", "unit"}, {}, {false, false, false}, ""};
   for (const auto& label : labels) {
     t.header.push_back(label);
     t.paper_columns.push_back(false);
@@ -141,25 +156,16 @@ Document compare_document(const std::vector<MeasureSet>& sets, const std::vector
     t.header.push_back(h);
     t.paper_columns.push_back(std::string(h) == "paper");
   }
-  for (const auto& key : keys) {
-    const Measure& m = *first.at(key);
+  for (const auto& key : index.keys) {
+    const Measure& m = *index.first.at(key);
     std::vector<std::string> row = {m.label, key, m.unit};
-    std::vector<double> finite;
-    for (std::size_t s = 0; s < sets.size(); ++s) {
-      const auto it = index[s].find(key);
-      if (it == index[s].end()) {
-        row.push_back("—");
-        continue;
-      }
-      row.push_back(format_number(it->second->value, 4));
-      if (std::isfinite(it->second->value)) finite.push_back(it->second->value);
+    for (const auto& set : index.by_set) {
+      const auto it = set.find(key);
+      row.push_back(it == set.end() ? "—" : format_number(it->second->value, 4));
     }
-    double mean = k_nan, scatter = k_nan;
-    if (!finite.empty()) {
-      mean = 0;
-      for (double v : finite) mean += v;
-      mean /= static_cast<double>(finite.size());
-    }
+    const std::vector<double> finite = index.finite(key);
+    const double mean = mean_of(finite);
+    double scatter = k_nan;
     if (finite.size() >= 2) {
       double ss = 0;
       for (double v : finite) ss += (v - mean) * (v - mean);
@@ -184,9 +190,74 @@ Document compare_document(const std::vector<MeasureSet>& sets, const std::vector
     }
     t.rows.push_back(std::move(row));
   }
-  if (shapes.size() > 1)
-    t.note = "The runs are of different shapes; the paper column is that of the first run giving each measure.";
-  doc.sections.push_back({"comparison", "Measures side by side", {std::move(t)}});
+  return t;
+}
+
+}  // namespace
+
+Document compare_document(const std::vector<MeasureSet>& sets, const std::vector<std::string>& labels,
+                          const std::string& version) {
+  if (sets.empty()) throw bad_input("gt-compare needs at least one measures.yaml (-i)");
+  Document doc;
+  doc.title = "graintrace comparison of " + std::to_string(sets.size()) + " runs";
+  std::string from;
+  for (std::size_t k = 0; k < sets.size(); ++k) from += (k ? ", " : "") + labels[k] + " (" + sets[k].source + ")";
+  doc.subtitle = "Written by gt-compare " + version + " from " + from +
+                 ". Mean and scatter (sample standard deviation, n − 1) are over the runs that give a finite value; the "
+                 "paper's values (shaded) are typed in once, in libs/report/paper_reference.hpp.";
+  // Runs of one shape are compared with each other; runs of several shapes (the paper's two
+  // assemblies) get a table per shape, each with its own column of the paper, then the
+  // shapes' means side by side.
+  std::vector<std::string> shapes;
+  std::map<std::string, std::vector<const MeasureSet*>> sets_of;
+  std::map<std::string, std::vector<std::string>> labels_of;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    if (!sets_of.contains(sets[k].shape)) shapes.push_back(sets[k].shape);
+    sets_of[sets[k].shape].push_back(&sets[k]);
+    labels_of[sets[k].shape].push_back(labels[k]);
+  }
+  if (shapes.size() == 1) {
+    doc.sections.push_back({"comparison", "Measures side by side",
+                            {runs_table(sets_of.at(shapes[0]), labels, "Each run's value, their mean and scatter, and the paper's")}});
+  } else {
+    Table both{"The assemblies side by side: each shape's mean over its runs and the paper's value for that shape",
+               {"measure", "key", "unit"}, {}, {false, false, false}, ""};
+    std::vector<KeyIndex> indices;
+    for (const auto& shape : shapes) {
+      indices.emplace_back(sets_of.at(shape));
+      both.header.insert(both.header.end(), {"ours: " + shape + " (mean of " + std::to_string(sets_of.at(shape).size()) + ")",
+                                             "paper: " + shape});
+      both.paper_columns.insert(both.paper_columns.end(), {false, true});
+    }
+    std::vector<std::string> keys;
+    std::set<std::string> seen;
+    for (const auto& index : indices)
+      for (const auto& key : index.keys)
+        if (seen.insert(key).second) keys.push_back(key);
+    for (const auto& key : keys) {
+      const Measure* any = nullptr;
+      for (const auto& index : indices)
+        if (any == nullptr && index.first.contains(key)) any = index.first.at(key);
+      std::vector<std::string> row = {any->label, key, any->unit};
+      for (const auto& index : indices) {
+        const auto it = index.first.find(key);
+        if (it == index.first.end()) {
+          row.insert(row.end(), {"—", "—"});
+          continue;
+        }
+        const std::vector<double> finite = index.finite(key);
+        row.push_back(finite.empty() ? "—" : format_number(mean_of(finite), 4));
+        row.push_back(it->second->paper.empty() ? "—" : paper_cell(paper::value(it->second->paper)));
+      }
+      both.rows.push_back(std::move(row));
+    }
+    std::vector<Block> blocks;
+    blocks.emplace_back(std::move(both));
+    for (const auto& shape : shapes)
+      blocks.emplace_back(runs_table(sets_of.at(shape), labels_of.at(shape),
+                                     shape + ": each run's value, their mean and scatter, and the paper's for " + shape));
+    doc.sections.push_back({"comparison", "Measures side by side", std::move(blocks)});
+  }
   Table inputs{"What each run's report was computed from (measures.yaml inputs)", {"run", "shape", "role", "SHA-256"}, {}, {}, ""};
   for (std::size_t s = 0; s < sets.size(); ++s)
     for (const auto& [role, sha] : sets[s].inputs) inputs.rows.push_back({labels[s], sets[s].shape, role, sha});
