@@ -4,8 +4,9 @@
 # at 0.64, in units of the particle's nominal radius r; r follows the paper's size
 # distribution, 0.075-0.28 mm, D50 0.165 mm, as for the spheres), compacted isotropically to
 # 100 kPa, then compressed triaxially at constant p = 100 kPa to 46 % axial strain at inertial
-# number 2.7e-4, with the sphere study's law: jager (full Cattaneo-Mindlin history), mu 0.6,
-# G 29 GPa, nu 0.15, Kuhn's damping. Contacts are between member spheres; the journal keeps
+# number 2.6e-4 (as the spheres; pipelines/paper-spheres.yaml says why), with the sphere
+# study's law: jager (full Cattaneo-Mindlin history), mu 0.6, G 29 GPa, nu 0.15, Kuhn's
+# damping. Contacts are between member spheres; the journal keeps
 # them and their particle pairs ("neighbours", Table 2's two cluster columns).
 #
 # Void ratio: the paper's clusters are at e = 0.706. The friction search of gt-compact only
@@ -60,7 +61,7 @@ stages:
     outputs: [triax.h5]
     params:
       target_pressure: 1.0e5
-      inertial_number: 2.7e-4
+      inertial_number: 2.6e-4
       final_strain: 0.46
       # Single-contact tracks (Figs. 5-6) follow sphere contacts, as the paper's do.
       track_count: 0

@@ -1,6 +1,6 @@
 # The paper's sphere assembly (Kuhn, contact transience): 6400 spheres, 0.075-0.28 mm,
 # D50 0.165 mm, compacted isotropically to 100 kPa, then compressed triaxially at constant
-# p = 100 kPa to 46 % axial strain at inertial number 2.7e-4 (the paper: I < 3e-4), Hertz-Mindlin contacts with the
+# p = 100 kPa to 46 % axial strain at inertial number 2.6e-4 (the paper: I < 3e-4), Hertz-Mindlin contacts with the
 # full Cattaneo-Mindlin history (model jager, as the paper ran), mu 0.6, G 29 GPa, nu 0.15;
 # compacted to the paper's void ratio 0.576 by a friction search, re-equilibrated under jager with
 # Kuhn's damping (stage settle), whose law gt-triax inherits. Two seeds (the sweep on pack):
@@ -58,9 +58,12 @@ stages:
     outputs: [triax.h5]
     params:
       target_pressure: 1.0e5
-      # 10 % below the paper's bound I < 3e-4: dilatancy widens |L11 - L33| beyond the 1.5 |L11|
-      # the rate is set from, and p flickers (a run aimed at 3e-4 peaked at 3.09e-4).
-      inertial_number: 2.7e-4
+      # Below the paper's bound I < 3e-4 by the margin the lateral servo's flicker needs: the
+      # rate is set from |L11 - L33| = 1.5 |L11|, and over the 46 % run aimed at 2.7e-4 the
+      # servo's |L11 - L33| reached 1.113 x that (max I 3.006e-4, mean 2.72e-4;
+      # bench/results/2026-12-16-paper-spheres-46pct.md). 2.6e-4 x 1.113 = 2.89e-4. The two
+      # seed runs of 2026-12-16 were made at 2.7e-4.
+      inertial_number: 2.6e-4
       final_strain: 0.46
   journal:
     program: gt-journal
