@@ -695,57 +695,38 @@ int main(int argc, char** argv) {
       const io::Group root = file.root();
       io::stamp(root, io::schema("graintrace.triax"), context.provenance.program, context.provenance.version);
       stages::write_state(root, final_state, initial.cell.lattice(), "triax");
-      {
-        const io::Group g = root.create_group("series");
-        g.set_attribute("interval", series_interval);
-        const hsize_t t = rows.size();
-        std::vector<std::int64_t> step, count;
-        std::vector<double> time, strain, stress, p, q, e, z, znr, kinetic, elastic, bw, fw, dw, rw, ee, ub, in, sl, sw;
-        for (const auto& r : rows) {
-          step.push_back(r.step + initial.step);
-          count.push_back(r.contacts);
-          time.push_back(r.time);
-          strain.insert(strain.end(), {r.strain[0], r.strain[1], r.strain[2]});
-          stress.insert(stress.end(), r.stress.begin(), r.stress.end());
-          p.push_back(r.p);
-          q.push_back(r.q);
-          e.push_back(r.e);
-          z.push_back(r.z);
-          znr.push_back(k_nan);
-          kinetic.insert(kinetic.end(), {r.kinetic, r.rotational});
-          elastic.push_back(k_nan);
-          bw.push_back(r.boundary_work);
-          fw.push_back(k_nan);
-          dw.push_back(0.0);
-          rw.push_back(k_nan);
-          ee.push_back(k_nan);
-          ub.push_back(k_nan);
-          in.push_back(r.inertial);
-          sl.push_back(k_nan);
-          sw.push_back(r.servo_work);
+      // The series through the writer gt-triax uses, with NaN where LAMMPS books nothing.
+      stages::Series series(series_interval, false);
+      for (const auto& r : rows) {
+        dem::Diagnostics d;
+        d.step = r.step + initial.step;
+        d.time = r.time;
+        const int index[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+        for (int k = 0; k < 6; ++k) {
+          d.stress(index[k][0], index[k][1]) = r.stress[static_cast<std::size_t>(k)];
+          d.stress(index[k][1], index[k][0]) = r.stress[static_cast<std::size_t>(k)];
         }
-        g.write("step", step, {t}, "");
-        g.write("contact_count", count, {t}, "");
-        g.write("time", time, {t}, "s");
-        g.write("strain", strain, {t, 3}, "1");
-        g.write("stress", stress, {t, 6}, "Pa");
-        g.write("pressure", p, {t}, "Pa");
-        g.write("deviator_stress", q, {t}, "Pa");
-        g.write("void_ratio", e, {t}, "1");
-        g.write("coordination", z, {t}, "1");
-        g.write("coordination_no_rattlers", znr, {t}, "1");
-        g.write("kinetic_energy", kinetic, {t, 2}, "J");
-        g.write("elastic_energy", elastic, {t}, "J");
-        g.write("boundary_work", bw, {t}, "J");
-        g.write("friction_work", fw, {t}, "J");
-        g.write("damping_work", dw, {t}, "J");
-        g.write("rescale_work", rw, {t}, "J");
-        g.write("energy_balance_error", ee, {t}, "J");
-        g.write("unbalanced_force_ratio", ub, {t}, "1");
-        g.write("inertial_number", in, {t}, "1");
-        g.write("sliding_fraction", sl, {t}, "1");
-        g.write("servo_work", sw, {t}, "J");
+        d.pressure = r.p;
+        d.deviator_stress = r.q;
+        d.void_ratio = r.e;
+        d.coordination = r.z;
+        d.coordination_no_rattlers = k_nan;
+        d.contact_count = r.contacts;
+        d.translational_kinetic_energy = r.kinetic;
+        d.rotational_kinetic_energy = r.rotational;
+        d.normal_elastic_energy = k_nan;
+        d.tangential_elastic_energy = 0.0;
+        d.boundary_work = r.boundary_work;
+        d.friction_work = k_nan;
+        d.damping_work = 0.0;
+        d.rescale_work = k_nan;
+        d.energy_balance_error = k_nan;
+        d.unbalanced_force_ratio = k_nan;
+        d.inertial_number = r.inertial;
+        d.sliding_fraction = k_nan;
+        series.add(d, r.strain, r.servo_work);
       }
+      series.write(root);
       journal.write(root);
       snapshots.write(root);
       (void)report::write_quasi_static(root, params, std::sqrt(error_square / static_cast<double>(rows.size())), error_max,

@@ -17,15 +17,21 @@ geom::Vec3 log_strain(const geom::PeriodicCell& cell, const geom::Mat3& referenc
 
 void Series::add(const dem::Diagnostics& d, const geom::Vec3& strain, double servo_work) {
   // A row never holds NaN or infinity: the run stops here, naming the quantity and the step.
-  const std::pair<const char*, double> quantities[] = {
-      {"axial strain", strain[0]}, {"lateral strain", strain[1]}, {"mean stress p", d.pressure},
-      {"deviator stress q", d.deviator_stress}, {"void ratio", d.void_ratio},
-      {"kinetic energy", d.translational_kinetic_energy + d.rotational_kinetic_energy},
-      {"elastic energy", d.normal_elastic_energy + d.tangential_elastic_energy}, {"boundary work", d.boundary_work},
-      {"friction work", d.friction_work}, {"unbalanced force ratio", d.unbalanced_force_ratio},
-      {"inertial number", d.inertial_number}, {"time", d.time}};
-  for (const auto& [name, value] : quantities)
-    if (!std::isfinite(value))
+  struct Quantity {
+    const char* name;
+    double value;
+    bool booked_by_every_engine;
+  };
+  const Quantity quantities[] = {
+      {"axial strain", strain[0], true}, {"lateral strain", strain[1], true}, {"mean stress p", d.pressure, true},
+      {"deviator stress q", d.deviator_stress, true}, {"void ratio", d.void_ratio, true},
+      {"kinetic energy", d.translational_kinetic_energy + d.rotational_kinetic_energy, true},
+      {"elastic energy", d.normal_elastic_energy + d.tangential_elastic_energy, false},
+      {"boundary work", d.boundary_work, true}, {"friction work", d.friction_work, false},
+      {"unbalanced force ratio", d.unbalanced_force_ratio, false}, {"inertial number", d.inertial_number, true},
+      {"time", d.time, true}};
+  for (const auto& [name, value, everywhere] : quantities)
+    if (!std::isfinite(value) && (complete_ || everywhere))
       throw numerical_failure("step " + std::to_string(d.step) + ": " + name + " is " +
                               (std::isnan(value) ? "NaN" : "infinite") + " (the run has blown up; nothing was written)");
   if (!d.stress.allFinite())

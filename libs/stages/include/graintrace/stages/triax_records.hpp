@@ -22,7 +22,10 @@ namespace graintrace::stages {
 /// Diagnostics every `interval` steps, column by column as the file holds them.
 class Series {
  public:
-  explicit Series(std::int64_t interval = 1) : interval_(interval) {}
+  /// `complete` false: the rows come from an engine that books less than ours (gt-lammps), so
+  /// elastic energy, friction work and the unbalanced-force ratio may be NaN (the triax schema
+  /// allows NaN there for this reason); every other quantity must still be finite.
+  explicit Series(std::int64_t interval = 1, bool complete = true) : interval_(interval), complete_(complete) {}
   /// One row; `servo_work` is the lateral servo's cumulative pressure-error work (J, 0 without one).
   void add(const dem::Diagnostics& d, const geom::Vec3& strain, double servo_work = 0.0);
   void write(const io::Group& root) const;
@@ -32,6 +35,7 @@ class Series {
 
  private:
   std::int64_t interval_;
+  bool complete_;
   std::vector<std::int64_t> step_, contact_count_;
   std::vector<double> time_, strain_, stress_, pressure_, deviator_, void_ratio_, coordination_, coordination_nr_,
       kinetic_, elastic_, boundary_work_, friction_work_, damping_work_, rescale_work_, energy_error_, unbalanced_, inertial_,
