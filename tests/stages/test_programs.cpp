@@ -483,6 +483,18 @@ TEST(Programs, ClusterSceneRunsThroughEveryStage) {
     }
     EXPECT_GT(n, 0);
     EXPECT_LT(n, c);  // clusters touch at several members: some contacts join pairs already neighbours
+    // The neighbours balance: start + created - separated = end = the distinct particle pairs of
+    // the final /contacts (counted here from the triax file).
+    const io::Group pairs = j.root().open_group("neighbours");
+    const auto separated = j.root().read<std::int64_t>("neighbours/rates/separated");
+    std::int64_t s = 0;
+    for (auto v : separated) s += v;
+    const auto final_pairs = root.read<std::int64_t>("contacts/particle_id");
+    std::set<std::pair<std::int64_t, std::int64_t>> distinct;
+    for (std::size_t k = 0; 2 * k < final_pairs.size(); ++k) distinct.insert({final_pairs[2 * k], final_pairs[2 * k + 1]});
+    EXPECT_EQ(pairs.integer_attribute("count_end"), static_cast<std::int64_t>(distinct.size()));
+    EXPECT_EQ(pairs.integer_attribute("count_start") + n - s, pairs.integer_attribute("count_end"));
+    EXPECT_EQ(j.root().open_group("summary").integer_attribute("strong_by_pair"), 1);
   }
   r = run("gt-kinematics -i kt200.h5 -o kk200.h5");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -911,9 +911,15 @@ class Builder {
     const auto elapsed = strong.read<double>("elapsed");
     const auto fraction = strong.read<double>("fraction");
     const auto persisted = strong.read<double>("persisted");  // NaN past the end of loading
-    Table t{"Strong contacts at −ε11 = " + format_percent(reference, 3) + ": " +
+    // Clusters: the strong state is the particle pair's, by its total normal force (the paper's
+    // rule; gt-journal's /summary@strong_by_pair), counted among the touching pairs.
+    const bool by_pair = journal->root().open_group("summary").integer_attribute("strong_by_pair") != 0;
+    Table t{std::string(by_pair ? "Strong particle pairs (total normal force of the pair above the mean pair total)"
+                                : "Strong contacts") +
+                " at −ε11 = " + format_percent(reference, 3) + ": " +
                 format_count(strong.integer_attribute("strong_at_reference")) + " of " +
-                format_count(strong.integer_attribute("alive_at_reference")) + " touching (paper: reference −ε11 = " +
+                format_count(strong.integer_attribute("alive_at_reference")) +
+                (by_pair ? " touching pairs" : " touching") + " (paper: reference −ε11 = " +
                 format_percent(pv("fig8.reference_strain").value, 3) + ")",
             {"elapsed Δε11", "ours: persistently strong", "ours: fraction", "paper: spheres (text)"},
             {},
