@@ -106,23 +106,12 @@ namespace {
 // the branch between the particles' centres, 0.64 e1 + (a + b) n, not along n.
 constexpr double k_sat = 0.6, k_core = 0.8, k_offset = 0.64;
 
-std::vector<fixture::FixtureMember> octahedral_members() {
-  std::vector<fixture::FixtureMember> m{{0, 0, 0, k_core}};
-  for (int axis = 0; axis < 3; ++axis)
-    for (double sign : {1.0, -1.0}) {
-      fixture::FixtureMember s{0, 0, 0, k_sat};
-      s[static_cast<std::size_t>(axis)] = sign * k_offset;
-      m.push_back(s);
-    }
-  return m;
-}
-
 fixture::TriaxFixture rolling_clusters() {
   const Vec3 n = Vec3(1, 1, 0).normalized();
   const Vec3 n_after = Eigen::AngleAxisd(k_phi, Vec3::UnitZ()) * n;
   fixture::TriaxFixture f;
   f.particles = 2;
-  f.cluster = octahedral_members();
+  f.cluster = fixture::octahedral_members(k_core, k_sat, k_offset);
   const Vec3 x_p(5, 5, 5);
   const Vec3 satellite = x_p + k_offset * Vec3::UnitX();
   for (int k = 0; k < 2; ++k) {

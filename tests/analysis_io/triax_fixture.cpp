@@ -194,6 +194,17 @@ void fill_the_rest(const io::Group& root) {
 
 }  // namespace
 
+std::vector<FixtureMember> octahedral_members(double core, double satellite, double offset) {
+  std::vector<FixtureMember> m{{0, 0, 0, core}};
+  for (std::size_t axis = 0; axis < 3; ++axis)
+    for (double sign : {1.0, -1.0}) {
+      FixtureMember s{0, 0, 0, satellite};
+      s[axis] = sign * offset;
+      m.push_back(s);
+    }
+  return m;
+}
+
 void write_triax(const std::filesystem::path& path, const TriaxFixture& f) {
   io::File file = io::File::create(path);
   const io::Group root = file.root();

@@ -74,6 +74,12 @@ struct FixtureTrack {
 /// One member sphere of a crafted shape, unit size: centre (x, y, z) and radius.
 using FixtureMember = std::array<double, 4>;
 
+/// The paper's octahedral 7-sphere cluster with Kuhn's members: central sphere `core` at the
+/// origin, then satellites `satellite` at +-`offset` on x, y, z (member order +x, -x, +y, -y,
+/// +z, -z, as geom::octahedral_cluster).
+[[nodiscard]] std::vector<FixtureMember> octahedral_members(double core = 0.8, double satellite = 0.6,
+                                                            double offset = 0.64);
+
 /// A whole triax file.
 struct TriaxFixture {
   std::size_t particles = 8;                   ///< ids 0..particles-1 in the final state

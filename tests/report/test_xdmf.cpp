@@ -211,21 +211,10 @@ TEST(GtXdmf, FileWithoutSnapshotsIsRefused) {
 // from /shapes, one to one.
 namespace {
 
-std::vector<fixture::FixtureMember> octahedral() {
-  std::vector<fixture::FixtureMember> m{{0, 0, 0, 0.8}};
-  for (int axis = 0; axis < 3; ++axis)
-    for (double sign : {1.0, -1.0}) {
-      fixture::FixtureMember s{0, 0, 0, 0.6};
-      s[static_cast<std::size_t>(axis)] = sign * 0.64;
-      m.push_back(s);
-    }
-  return m;
-}
-
 fixture::TriaxFixture cluster_run() {
   fixture::TriaxFixture f;
   f.particles = 2;
-  f.cluster = octahedral();
+  f.cluster = fixture::octahedral_members();
   for (const auto& [name, step] : {std::pair<std::string, std::int64_t>{"0a", 100}, {"0b", 110}}) {
     fixture::FixtureSnapshot s;
     s.name = name;
@@ -257,7 +246,7 @@ TEST(GtXdmf, ClustersAreDrawnAsTheirMemberSpheres) {
   const auto r = run_program("gt-xdmf -i txc.h5 -o viewc/txc.xdmf");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const io::File side = io::File::open_read(scratch("viewc/txc.xdmf.h5"));
-  const auto members = octahedral();
+  const auto members = fixture::octahedral_members();
   const auto& snap = f.snapshots[0];
   const auto position = side.root().read<double>("snapshots/0a/member_position");
   const auto radius = side.root().read<double>("snapshots/0a/member_radius");
