@@ -142,3 +142,24 @@ TEST(GoodInput, CsvSceneAndLammpsRoundTripThroughThePrograms) {
   const Result inspect = run("gt-inspect pair2.h5");
   EXPECT_EQ(inspect.exit_code, 0) << inspect.err;
 }
+
+// Every stage program waits passively at OpenMP barriers unless told otherwise (libs/core
+// app.cpp: spinning threads on a shared machine made 2 threads 7x slower than 1): started
+// without OMP_WAIT_POLICY it runs with passive, and a value the user set is kept.
+TEST(GoodInput, StagesWaitPassivelyAtOpenMpBarriersUnlessToldOtherwise) {
+  auto policy = [](const std::string& environment) {
+    const auto err = work_dir() / "policy.txt";
+    const std::string command = "cd " + work_dir().string() + " && " + environment + " " + GT_BIN_DIR +
+                                "/gt-pack --log-level debug --set count=20 -o policy.h5 2> " + err.string() + " > /dev/null";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    std::ifstream in(err);
+    std::stringstream text;
+    text << in.rdbuf();
+    fs::remove(work_dir() / "policy.h5");
+    return text.str();
+  };
+  const std::string unset = policy("env -u OMP_WAIT_POLICY");
+  EXPECT_NE(unset.find("OMP_WAIT_POLICY=passive"), std::string::npos) << unset;
+  const std::string active = policy("env OMP_WAIT_POLICY=active");
+  EXPECT_NE(active.find("OMP_WAIT_POLICY=active"), std::string::npos) << active;
+}

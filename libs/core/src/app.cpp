@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <iostream>
 
@@ -58,6 +59,20 @@ void check_paths(const std::vector<std::filesystem::path>& inputs, const std::fi
                       " (same file); refusing to overwrite an input");
 }
 
+// OpenMP (libgomp) reads OMP_WAIT_POLICY when it is loaded, before main. Its default spins at
+// every barrier, and a spinning thread that shares its core with another busy process makes
+// each of the engine's barriers wait for the scheduler: with one other busy process on this
+// 2-core machine, 2 threads ran the paper scene 7x slower than 1, where passive waiting ran
+// as fast as 1 thread; on an idle machine the two policies are within noise (bench/results/
+// 2026-12-16-openmp-waiting.md). So a program started without the variable sets it to
+// passive and replaces itself once (exec: same pid, same arguments); a value the user set is
+// kept. If the exec fails the program goes on as started.
+void prefer_passive_openmp_waiting(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
+  execv("/proc/self/exe", argv);
+}
+
 }  // namespace
 
 std::string utc_now() {
@@ -70,6 +85,7 @@ std::string utc_now() {
 }
 
 int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void(AppContext&)>& body) {
+  prefer_passive_openmp_waiting(argv);
   CLI::App cli(spec.summary, spec.name);
   std::vector<std::string> inputs;
   std::string output, params_file, log_level = "info", log_file, fingerprint;
@@ -122,6 +138,8 @@ int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void
     if (check) return 0;
     if (threads > 0) omp_set_num_threads(threads);
     context.threads = omp_get_max_threads();
+    spdlog::debug("OpenMP: {} thread(s), OMP_WAIT_POLICY={}", context.threads,
+                  std::getenv("OMP_WAIT_POLICY") != nullptr ? std::getenv("OMP_WAIT_POLICY") : "(unset)");
     Provenance& prov = context.provenance;
     prov.program = spec.name;
     prov.version = version();
