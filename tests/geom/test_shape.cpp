@@ -174,8 +174,11 @@ TEST(Shape, OctahedralClusterIsIsotropicAndConverged) {
   for (int order : {8, 16, 32}) {
     const UnionMassProperties o = union_mass_properties(cluster.spheres, order);
     std::printf("  order %2d: V = %.15f  I = %.15f\n", order, o.volume, o.principal_moments[0]);
-    if (order == 16) EXPECT_NEAR(o.volume, previous, 1e-6 * previous);   // order 8 is already close
-    if (order == 32) EXPECT_NEAR(o.volume, previous, 1e-12 * previous);  // order 16 is converged
+    if (order == 16) {
+      EXPECT_NEAR(o.volume, previous, 1e-6 * previous);  // order 8 is already close
+    } else if (order == 32) {
+      EXPECT_NEAR(o.volume, previous, 1e-12 * previous);  // order 16 is converged
+    }
     previous = o.volume;
   }
   // The overlaps matter: the members' volumes summed over-count the union by about 64 %.
@@ -238,4 +241,17 @@ TEST(Shape, TableHoldsSphereAndAcceptsClusters) {
   EXPECT_THROW((void)table.add(Shape{"empty", {}}), graintrace::Error);
   EXPECT_THROW((void)octahedral_cluster({0.8, -0.6, 0.64}), graintrace::Error);
   EXPECT_THROW((void)union_mass_properties(std::vector<SubSphere>{{Vec3::Zero(), 0.0}}), graintrace::Error);
+}
+
+// The isotropic octahedral cluster keeps its input axes as the body frame (rounding-level
+// differences of its three equal moments must not permute them): the kernel's members are
+// /shapes' members, in place and in order.
+TEST(Shape, IsotropicClusterKeepsItsInputAxesAsTheBodyFrame) {
+  const Shape shape = octahedral_cluster();
+  const BodyShape body = body_shape(shape);
+  ASSERT_EQ(body.members.size(), shape.spheres.size());
+  for (std::size_t k = 0; k < shape.spheres.size(); ++k) {
+    EXPECT_LT((body.members[k].centre - shape.spheres[k].centre).norm(), 1e-15) << "member " << k;
+    EXPECT_EQ(body.members[k].radius, shape.spheres[k].radius);
+  }
 }

@@ -239,8 +239,13 @@ UnionMassProperties union_mass_properties(std::span<const SubSphere> spheres, in
   const Mat3 diagonal = out.inertia.diagonal().asDiagonal();
   if ((out.inertia - diagonal).cwiseAbs().maxCoeff() <= 1e-12 * scale) {
     // Already principal in the input axes: keep them (sorted ascending, kept right-handed).
+    // An isotropic shape (cluster7: moments equal within 1e-12, relative) keeps the input axes
+    // in their order, so rounding-level differences do not permute its body frame and its
+    // members stay where /shapes puts them.
     std::array<int, 3> idx{0, 1, 2};
-    std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return out.inertia(a, a) < out.inertia(b, b); });
+    const Vec3 d = out.inertia.diagonal();
+    if (d.maxCoeff() - d.minCoeff() > 1e-12 * scale)
+      std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return out.inertia(a, a) < out.inertia(b, b); });
     for (int a = 0; a < 3; ++a) {
       out.principal_moments[a] = out.inertia(idx[a], idx[a]);
       out.principal_axes.col(a) = Vec3::Unit(idx[a]);

@@ -43,7 +43,8 @@ struct UnionMassProperties {
 /// Mass properties of the union of `spheres` (overlaps counted once). `order`: Gauss-Legendre
 /// points per latitude interval (16 reaches rounding for the shapes tested; 4.. 64 accepted).
 /// A centre within 1e-13 of the origin is set to zero and moments equal to within 1e-12
-/// (relative) are made equal, with the input axes kept, so symmetric shapes stay exact.
+/// (relative) are made equal, with the input axes kept (for an isotropic shape in their
+/// input order too, so its body frame is its input frame), so symmetric shapes stay exact.
 /// Throws bad_input for an empty list, non-finite centres or non-positive radii.
 [[nodiscard]] UnionMassProperties union_mass_properties(std::span<const SubSphere> spheres, int order = 16);
 
