@@ -1,8 +1,8 @@
 # Quick start for the paper's second assembly: 300 octahedral 7-sphere clusters (Kuhn's
 # members: central 0.8, six satellites 0.6 at 0.64, in units of the particle's nominal
 # radius; sizes as the paper's, 0.075-0.28 mm), compacted to 100 kPa and compressed
-# triaxially to 2 % axial strain, then every analysis. About 10 minutes on an idle 2-core
-# machine (a cluster costs about 7 spheres per step, and its smaller members a shorter step).
+# triaxially to 2 % axial strain, then every analysis. About 2 minutes on 2 cores (a cluster
+# costs about 6 spheres per step, and its smaller members need a shorter step).
 pipeline: quickstart-clusters
 run_dir: runs/quickstart-clusters
 stages:
