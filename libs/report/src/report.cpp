@@ -888,7 +888,10 @@ class Builder {
     t.note = "Loading from −ε11 = " + format_percent(summary.real_attribute("strain_start"), 3) + " to " +
              format_percent(summary.real_attribute("strain_end"), 3) + ", " + format_count(summary.integer_attribute("events")) +
              " journal events, collisional filter " + (summary.integer_attribute("collision_filter") ? "on" : "off") +
-             ". For spheres, neighbours and contacts are the same; the paper's sphere column compares with ours.";
+             (shape_kind() == "clusters"
+                  ? ". Contacts are between member spheres; neighbours are particle pairs with at least one contact "
+                    "(the paper's two sphere-cluster columns compare with ours)."
+                  : ". For spheres, neighbours and contacts are the same; the paper's sphere column compares with ours.");
     s.blocks.emplace_back(std::move(t));
   }
 
