@@ -20,4 +20,7 @@ if(TARGET gt-pack AND TARGET gt-compact AND TARGET gt-triax)  # the tiny quickst
 endif()
 # The ParaView cases (pvpython, xvfb-run, and for one a small simulation) get more time.
 gtest_discover_tests(graintrace_report_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-GtXdmfParaView.*" PROPERTIES TIMEOUT 60)
-gtest_discover_tests(graintrace_report_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "GtXdmfParaView.*" PROPERTIES TIMEOUT 600)
+# The ParaView cases start an Xvfb each: one at a time (two side by side under ctest -j2 met
+# each other's display, "bad X server connection", and failed).
+gtest_discover_tests(graintrace_report_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "GtXdmfParaView.*"
+                     PROPERTIES TIMEOUT 600 RESOURCE_LOCK x_display)

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "graintrace/io/particles.hpp"
 #include "graintrace/io/row_reader.hpp"
 #include "graintrace/core/error.hpp"
 
@@ -146,36 +147,18 @@ double final_strain(const io::File& file) {
 }
 
 MemberRadii MemberRadii::read(const io::File& file) {
-  const io::Group root = file.root();
+  // The final state's particles and shape table, checked as every state reader checks them.
+  const io::ParticleData particles = io::read_particles(file.root());
   MemberRadii m;
   m.file_ = file.name();
-  const auto id = root.read<std::int64_t>("/particles/all/id");
-  const auto species = root.read<std::int32_t>("/particles/all/species");
-  const auto names = root.read_strings("/shapes/name");
-  m.offset_ = root.read<std::int64_t>("/shapes/sphere_offset");
-  m.radius_ = root.read<double>("/shapes/sphere_radius");
-  const auto center = root.read<double>("/shapes/sphere_center");
-  if (species.size() != id.size())
-    throw bad_input(m.file_ + ": dataset /particles/all/species has " + std::to_string(species.size()) +
-                    " rows, expected " + std::to_string(id.size()) + " as /particles/all/id");
-  if (m.offset_.size() != names.size() + 1 || m.offset_.front() != 0 ||
-      m.offset_.back() != static_cast<std::int64_t>(m.radius_.size()) || center.size() != 3 * m.radius_.size())
-    throw bad_input(m.file_ + ": dataset /shapes/sphere_offset: expected " + std::to_string(names.size() + 1) +
-                    " offsets from 0 to " + std::to_string(m.radius_.size()) + " matching /shapes/sphere_center");
-  for (std::size_t s = 0; s + 1 < m.offset_.size(); ++s)
-    if (!(m.offset_[s + 1] > m.offset_[s]))
-      throw bad_input(m.file_ + ": dataset /shapes/sphere_offset: shape " + std::to_string(s) + " has no members");
-  for (double r : m.radius_)
-    if (!(r > 0) || !std::isfinite(r))
-      throw bad_input(m.file_ + ": dataset /shapes/sphere_radius: member radii must be positive and finite");
-  std::vector<std::uint8_t> used(names.size(), 0);
-  for (std::size_t i = 0; i < id.size(); ++i) {
-    if (species[i] < 0 || static_cast<std::size_t>(species[i]) >= names.size())
-      throw bad_input(m.file_ + ": dataset /particles/all/species: row " + std::to_string(i) + " names shape " +
-                      std::to_string(species[i]) + ", expected 0.." + std::to_string(names.size() - 1));
-    used[static_cast<std::size_t>(species[i])] = 1;
-    m.species_.emplace(id[i], species[i]);
+  m.offset_ = particles.shapes.sphere_offset;
+  m.radius_ = particles.shapes.sphere_radius;
+  std::vector<std::uint8_t> used(particles.shapes.name.size(), 0);
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    used[static_cast<std::size_t>(particles.species[i])] = 1;
+    m.species_.emplace(particles.id[i], particles.species[i]);
   }
+  const auto& center = particles.shapes.sphere_center;
   for (std::size_t s = 0; s < used.size(); ++s) {
     if (!used[s]) continue;
     const auto k = static_cast<std::size_t>(m.offset_[s]);
