@@ -279,7 +279,9 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
                                 ": per time step (snapshots/<name>, then final = the end of the run), nodes = particle "
                                 "positions then image-shifted copies of the second particle of contacts crossing the "
                                 "periodic boundary; connectivity = contact rows into nodes; point_connectivity = "
-                                "0..P-1 (one vertex per particle); cell_nodes = cell corners; normal_force_ratio = contact normal "
+                                "0..P-1 (one vertex per particle; for sphere clusters one per member sphere, from member_position, "
+                                "member_radius, member_velocity, member_angular_velocity, member_particle_id and "
+                                "member_index); cell_nodes = cell corners; normal_force_ratio = contact normal "
                                 "force / its mean at the time step");
     side_root.set_attribute("source", triax_ref);
     const io::Group side_snapshots = side_root.create_group("snapshots");
@@ -390,7 +392,8 @@ XdmfSummary write_xdmf(const std::filesystem::path& triax_path, const std::files
                   "<!-- Written by gt-xdmf from " + html_escape(triax_ref) +
                   " (read in place) and " + html_escape(sidecar_ref) +
                   " (contact and vertex connectivity, image nodes, cell corners).\n"
-                  "     Three temporal grids with fixed names: particles (one vertex per particle: radius, velocity, "
+                  "     Three temporal grids with fixed names: particles (one vertex per particle, or per member sphere of a "
+                  "sphere cluster with its particle's id and its member index: radius, velocity, "
                   "angular_velocity, id), contacts (2-node lines: normal_force, tangential_force, sliding, "
                   "normal_force_ratio = normal_force / its mean at the time step) and cell "
                   "(the periodic cell's 12 edges as lines). Each time step carries axial_strain (-eps11), step and "
