@@ -23,7 +23,9 @@ description: >
   than rate_tail_merge_fraction (default 1 %) of its width is merged into the one before,
   which then ends at strain_end (so no row rests on a sliver of strain such as a one-step
   overshoot of the target strain).
-  /strong: the contacts strong (normal force above the mean) at s = reference_strain
+  /strong: the contacts strong (normal force above the mean) at s = reference_strain — for
+  sphere clusters (/summary strong_by_pair = 1, set from the triax file's shapes) the
+  particle pairs strong by their total normal force against the mean pair total —
   (s = -eps11, positive in compression, as everywhere in graintrace analysis outputs), and
   for each elapsed strain the number (persisted) and fraction that stayed strong without
   interruption through [reference, reference + elapsed]. Where reference + elapsed lies
