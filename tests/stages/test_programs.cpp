@@ -463,6 +463,20 @@ TEST(Programs, ClusterSceneRunsThroughEveryStage) {
       << "1 and 2 threads differ";
   expect_resume_bit_for_bit("gt-triax", {"-i", "kc200.h5", "--threads", "1", "--set", "final_strain=0.001", "--set",
                                          "track_count=0", "--set", "strong_check_interval=10"});
+  {
+    // Every weak crossing of the resumed run carries a real threshold, including those of pairs
+    // strong from the start whose last contact parted after the resume.
+    const io::File resumed = io::open_checked((work_dir() / "b.h5").string(), {"graintrace.triax"});
+    const auto kinds = resumed.root().read<std::uint8_t>("journal/kind");
+    const auto threshold = resumed.root().read<double>("journal/mean_normal_force");
+    std::size_t weak = 0;
+    for (std::size_t k = 0; k < kinds.size(); ++k)
+      if (kinds[k] == 3) {
+        ++weak;
+        EXPECT_GT(threshold[k], 0.0) << "row " << k;
+      }
+    EXPECT_GT(weak, 0u);
+  }
   // Tracks follow sphere contacts only: refused, naming the key.
   r = run("gt-triax -i kc200.h5 -o kx200.h5 --threads 1 --set final_strain=0.0005");
   EXPECT_EQ(r.exit_code, 2);

@@ -132,6 +132,7 @@ Journal::Journal(const dem::System& system, const geom::Mat3& reference_lattice,
   const std::map<Key, double> totals = by_pair_ ? pair_totals() : std::map<Key, double>{};
   double pair_mean = 0;
   for (const auto& [pair, total] : totals) pair_mean += total / static_cast<double>(totals.size());
+  initial_pair_threshold_ = strong_force_ratio * pair_mean;
   for (const auto& r : records) {
     const Key key{r.first_id, r.second_id, r.first_sub, r.second_sub};
     ++contacts_of_[r.first_id];
@@ -141,9 +142,10 @@ Journal::Journal(const dem::System& system, const geom::Mat3& reference_lattice,
     initial_force_.push_back(r.normal_force);
     if (by_pair_) {
       ++pair_contacts_[pair_of(key)];
-      const double total = totals.at(pair_of(key)), threshold = strong_force_ratio * pair_mean;
-      initial_strong_.push_back(total > threshold ? 1 : 0);
-      if (initial_strong_.back() && check_interval_ > 0) strength_[pair_of(key)] = {true, true, total, threshold};
+      const double total = totals.at(pair_of(key));
+      initial_strong_.push_back(total > initial_pair_threshold_ ? 1 : 0);
+      if (initial_strong_.back() && check_interval_ > 0)
+        strength_[pair_of(key)] = {true, true, total, initial_pair_threshold_};
       continue;
     }
     initial_strong_.push_back(r.normal_force > strong_force_ratio * mean ? 1 : 0);
@@ -319,7 +321,10 @@ void Journal::read(const io::Group& root) {
   for (std::size_t k = 0; k < initial_strong_.size(); ++k) {
     const Key key{initial_id_[2 * k], initial_id_[2 * k + 1], initial_sub_[2 * k], initial_sub_[2 * k + 1]};
     if (by_pair_) ++pair_contacts_[pair_of(key)];
-    if (initial_strong_[k] && check_interval_ > 0) strength_[by_pair_ ? pair_of(key) : key] = {true, true, initial_force_[k], 0.0};
+    // A pair's threshold is written with its weak crossing when its last contact parts; a
+    // sphere contact's breaking takes the step's threshold instead.
+    if (initial_strong_[k] && check_interval_ > 0)
+      strength_[by_pair_ ? pair_of(key) : key] = {true, true, initial_force_[k], by_pair_ ? initial_pair_threshold_ : 0.0};
   }
   for (std::size_t k = 0; k < kind_.size(); ++k) {
     const Key key{particle_id_[2 * k], particle_id_[2 * k + 1], sub_sphere_[2 * k], sub_sphere_[2 * k + 1]};

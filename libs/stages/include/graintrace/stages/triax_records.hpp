@@ -85,6 +85,9 @@ class Journal final : public dem::ContactObserver {
   double strong_force_ratio_;
   bool by_pair_;                                      ///< sphere clusters: strong state of the particle pair
   std::map<Key, std::int32_t> pair_contacts_;         ///< clusters: touching member contacts of each pair
+  /// Clusters: the strong threshold of the pairs strong at the start (from the input state,
+  /// which a resumed run is built on too, so read() restores it as the first run had it).
+  double initial_pair_threshold_ = 0;
   std::unordered_map<std::int64_t, std::int32_t> contacts_of_;  ///< id -> touching contacts now
   struct Strength {
     bool now = false;       ///< strong at the latest event
