@@ -9,7 +9,9 @@ description: >
   program, version (git describe at build time), the resolved parameters as canonical YAML with
   every default written out, the driver fingerprint ("" when run by hand) and, in
   /provenance/inputs/<k>, the path and SHA-256 of each input file. /provenance/run holds what
-  varies from run to run (command line, host, start and finish time, wall seconds), kept apart
+  varies from run to run (command line, host, start and finish time, wall and CPU seconds: a stage resumed from
+  checkpoints records its totals over every run; files of writers before cpu_seconds lack it),
+  kept apart
   so comparisons of results can skip it. Every dataset has a `unit` attribute (SI; "1" for
   dimensionless numbers, "" for identifiers and flags). Strain sign: the simulation records
   eps11 (negative in compression); in the analysis outputs (journal, kinematics, graph) every
@@ -47,4 +49,5 @@ groups:
       started_utc: {type: string}
       finished_utc: {type: string}
       wall_seconds: {type: float64}
+      cpu_seconds: {type: float64, required: false}
 datasets: {}

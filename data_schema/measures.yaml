@@ -9,7 +9,7 @@ description: >
   report's input files: triax, journal, kinematics, graph, compacted) and measures, a list of
   mappings {key, value, unit, paper, label}. key is stable across versions of gt-report and
   unique in a file; value is a float64 written with 17 significant digits (.nan where the
-  inputs could not give it); unit is "1" (dimensionless), "deg" or "Pa"; paper is the id of
+  inputs could not give it); unit is "1" (dimensionless), "deg", "Pa" or "s"; paper is the id of
   the paper's row in libs/report/include/graintrace/report/paper_reference.hpp the value
   compares with ("" none; for spheres the paper's sphere column, for clusters its cluster
   column); label says what it is. The measures are those of the report's tables:
@@ -19,6 +19,11 @@ description: >
   subsequent mean and median longevity, creation_rate, separation_rate), fig8.fraction_at_0.01
   and fig8.fraction_at_0.1 (interpolated in log elapsed strain), fig9.std_chi_d1 and
   fig9.std_chi_d8 (first snapshot), fig10.rho_at_0.001 and fig10.rho_at_0.01 (the first
-  elapsed strain >= 1 %). A section the inputs could not fill contributes no key.
+  elapsed strain >= 1 %), curve.stress_ratio.at_<s> and curve.void_ratio.at_<s> (q/p and e at
+  -eps11 = s, every 0.005 up to the end of loading, linear between /series rows; s written
+  with 4 significant digits, e.g. at_0.015), and cost.<role>.wall_seconds and
+  cost.<role>.cpu_seconds (unit "s": what each input's stage took, from its
+  /provenance/run, totals over every resumed run; cpu_seconds absent for files of writers
+  before it). A section the inputs could not fill contributes no key.
 history:
   1: first version

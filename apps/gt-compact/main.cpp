@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
     const double law_friction = system.law.value("friction");
     CompactionSearch search{law_friction, target_e <= 0, law_friction, system.step, {}};
     // Resume from a checkpoint of this very run; write one every checkpoint_minutes.
-    stages::Checkpointer checkpoints(context.output, context.provenance, params.real("checkpoint_minutes"));
+    stages::Checkpointer checkpoints(context.output, context.provenance, params.real("checkpoint_minutes"), start);
     if (context.resume)
       (void)checkpoints.resume(simulation, [&](const io::Group& records) {
         search.friction = records.real_attribute("compaction_friction");
@@ -288,7 +288,8 @@ int main(int argc, char** argv) {
           search.used_friction < law_friction ? " (it kept densifying after the friction was restored)"
                          : " (denser than the target at the law's friction: a looser target needs another protocol)"));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    stages::write_state_file(context.output, system, system.cell.lattice(), "compact", context.provenance, wall,
+    stages::write_state_file(context.output, system, system.cell.lattice(), "compact", context.provenance,
+                             checkpoints.wall_seconds(), checkpoints.cpu_seconds(),
                              [&](const io::Group& root) {
                                const io::Group group = root.create_group("compaction");
                                group.set_attribute("target_void_ratio", target_e);

@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
     double output_seconds = 0;
 
     // Resume from a checkpoint of this very run (same program, parameters and inputs).
-    stages::Checkpointer checkpoints(context.output, context.provenance, params.real("checkpoint_minutes"));
+    stages::Checkpointer checkpoints(context.output, context.provenance, params.real("checkpoint_minutes"), start);
     const std::int64_t first_step = system.step;
     if (const auto next = !context.resume ? std::nullopt : checkpoints.resume(simulation, [&](const io::Group& records) {
           series.read(records);
@@ -266,7 +266,7 @@ int main(int argc, char** argv) {
       tracks.write(root);
       quasi_static = report::write_quasi_static(root, params, servo.error_rms(), servo.state().error_max,
                                                  servo.state().error_work);
-      io::write_provenance(root, context.provenance, wall);
+      io::write_provenance(root, context.provenance, checkpoints.wall_seconds(), checkpoints.cpu_seconds());
       file.close();
     }
     output.commit();

@@ -3,7 +3,7 @@
 # as HTML and Markdown, gnuplot figures, atomic report folders, and the ParaView XDMF sidecar.
 add_library(graintrace_report
   src/paper_reference.cpp src/document.cpp src/figure.cpp src/staged_folder.cpp src/loading.cpp
-  src/report.cpp src/measures.cpp src/xdmf.cpp)
+  src/report.cpp src/measures.cpp src/tradeoff.cpp src/xdmf.cpp)
 add_library(graintrace::report ALIAS graintrace_report)
 target_include_directories(graintrace_report PUBLIC include)
 target_link_libraries(graintrace_report

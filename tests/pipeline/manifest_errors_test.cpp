@@ -111,6 +111,16 @@ TEST(ManifestErrors, WrongSweepValueType) {
                  "7:26", {"stages.a.sweep", "'value'", "expected a real number"});
 }
 
+TEST(ManifestErrors, VariantsNameAStageAndADeclaredParameterOfTheRightType) {
+  const std::string a = k_header + "  a:\n    program: gt-fake-stage\n    outputs: [a.txt]\n    sweep: {sleep_ms: [1]}\n";
+  expect_refused(a + "variants:\n  - {z.value: [1]}\n", "9:6", {"variants[0].z.value", "unknown stage 'z'"});
+  expect_refused(a + "variants:\n  - {value: [1]}\n", "9:6", {"variants[0].value", "expected stage.key"});
+  expect_refused(a + "variants:\n  - {a.valu: [1]}\n", "9:6", {"variants[0].a.valu", "unknown parameter of gt-fake-stage"});
+  expect_refused(a + "variants:\n  - {a.value: [high]}\n", "9:16", {"variants[0].a", "'value'", "expected a real number"});
+  expect_refused(a + "variants:\n  - {a.sleep_ms: [2]}\n", "9:6", {"variants[0].a.sleep_ms", "also swept by stage a"});
+  expect_refused(a + "variants: {a.value: [1]}\n", "8:11", {"variants", "expected a non-empty list"});
+}
+
 TEST(ManifestErrors, EveryErrorIsReported) {
   Sandbox box;
   box.write("manifest.yaml", k_header + "  a:\n    program: gt-fake-stage\n    outputs: [a.txt]\n"

@@ -313,6 +313,50 @@ TEST(Run, SweepExpandsIntoParallelBranches) {
   EXPECT_EQ(chain.ran({"--only", "b", "--force"}), (Names{"b[b.value=0.1]", "b[b.value=0.3]"}));
 }
 
+TEST(Run, VariantsBranchOnlyTheStagesTheyReachAndStarInputsReadEveryBranch) {
+  Chain chain;
+  // a -> b -> c, and d reads every branch of c. One setting at a time about the params:
+  // a.value (reaches a, b, c), b.value twice, and a group setting a and c together.
+  chain.box.write("manifest.yaml",
+                  "pipeline: v\nrun_dir: run\nstages:\n"
+                  "  a:\n    program: gt-fake-stage\n    inputs: [file:seed.txt]\n    outputs: [a.txt]\n"
+                  "    params: {value: 1}\n"
+                  "  b:\n    program: gt-fake-stage\n    inputs: [a]\n    outputs: [b.txt]\n    params: {value: 10}\n"
+                  "  c:\n    program: gt-fake-stage\n    inputs: [b, a]\n    outputs: [c.txt]\n"
+                  "  d:\n    program: gt-fake-stage\n    inputs: ['c[*]/c.txt']\n    outputs: [d.txt]\n"
+                  "variants:\n"
+                  "  - {a.value: [2]}\n"
+                  "  - {b.value: [20, 30]}\n"
+                  "  - {a.value: [3], c.value: [5]}\n");
+  const Names expected{"a", "a[a.value=2]", "a[a.value=3]",
+                       "b", "b[a.value=2]", "b[b.value=20]", "b[b.value=30]", "b[a.value=3]",
+                       "c", "c[a.value=2]", "c[b.value=20]", "c[b.value=30]", "c[a.value=3,c.value=5]", "d"};
+  EXPECT_EQ(chain.ran({"-j", "2"}), expected);
+  // Each branch reads its own variant's upstream, and the params the variant overrides.
+  const std::string c20 = chain.box.read("run/c@b.value=20/c.txt");
+  EXPECT_EQ(c20, "value: 0.000000\ninput:\nvalue: 20.000000\ninput:\nvalue: 1.000000\ninput:\nseed data\n"
+                 "input:\nvalue: 1.000000\ninput:\nseed data\n");
+  const std::string c3 = chain.box.read("run/c@a.value=3,c.value=5/c.txt");
+  EXPECT_EQ(c3.rfind("value: 5.000000\ninput:\nvalue: 10.000000\ninput:\nvalue: 3.000000", 0), 0u) << c3;
+  // d: one input per branch of c, the reference first, then in plan order.
+  const std::string d = chain.box.read("run/d/d.txt");
+  std::vector<std::size_t> at;
+  // (Plan order: the variants reaching b from a follow those b has of its own.)
+  for (const std::string branch : {"value: 0.000000\ninput:\nvalue: 10.000000\ninput:\nvalue: 1.000000",
+                                   "value: 0.000000\ninput:\nvalue: 20.000000", "value: 0.000000\ninput:\nvalue: 30.000000",
+                                   "value: 0.000000\ninput:\nvalue: 10.000000\ninput:\nvalue: 2.000000",
+                                   "value: 5.000000\ninput:\nvalue: 10.000000\ninput:\nvalue: 3.000000"}) {
+    at.push_back(d.find("input:\n" + branch));
+    EXPECT_NE(at.back(), std::string::npos) << branch << "\n" << d;
+  }
+  EXPECT_TRUE(std::is_sorted(at.begin(), at.end())) << d;
+  EXPECT_EQ(chain.ran(), Names{});
+  // Changing one variant's value reruns its branches and the reader of every branch only.
+  chain.box.write("manifest.yaml", chain.box.read("manifest.yaml").replace(
+                                       chain.box.read("manifest.yaml").find("[20, 30]"), 8, "[20, 40]"));
+  EXPECT_EQ(chain.ran(), (Names{"b[b.value=40]", "c[b.value=40]", "d"}));
+}
+
 TEST(Run, OnlyUntilAndForceSelectStages) {
   Chain chain;
   ASSERT_EQ(chain.ran().size(), 4u);

@@ -4,7 +4,7 @@
 namespace graintrace::io {
 
 
-void write_provenance(const Group& root, const Provenance& provenance, double wall_seconds) {
+void write_provenance(const Group& root, const Provenance& provenance, double wall_seconds, double cpu_seconds) {
   const Group group = root.create_group("provenance");
   group.set_attribute("program", provenance.program);
   group.set_attribute("version", provenance.version);
@@ -23,6 +23,7 @@ void write_provenance(const Group& root, const Provenance& provenance, double wa
   run.set_attribute("started_utc", provenance.run_started_utc);
   run.set_attribute("finished_utc", utc_now());
   run.set_attribute("wall_seconds", wall_seconds);
+  run.set_attribute("cpu_seconds", cpu_seconds);
 }
 
 Provenance read_provenance(const Group& root) {

@@ -45,7 +45,8 @@ Schema parse_schema(const EmbeddedSchema& source) {
     rule.required = !g.second["required"] || g.second["required"].as<bool>();
     for (const auto& a : g.second["attributes"])
       rule.attributes.push_back({a.first.as<std::string>(), parse_dtype(a.second["type"].as<std::string>(), where),
-                                 parse_shape(a.second["shape"])});
+                                 parse_shape(a.second["shape"]),
+                                 !a.second["required"] || a.second["required"].as<bool>()});
     kind.groups.push_back(std::move(rule));
   }
   for (const auto& d : root["datasets"]) {
@@ -260,7 +261,7 @@ void validate(const File& file, const Schema& kind) {
       }
       const Group group = root.open_group(path);
       for (const auto& attribute : rule.attributes)
-        if (!group.has_attribute(attribute.name))
+        if (attribute.required && !group.has_attribute(attribute.name))
           throw bad_input(file.name() + ": attribute " + path + "@" + attribute.name + " is missing (schema " +
                           kind.name + ", version " + std::to_string(kind.version) + ")");
     }

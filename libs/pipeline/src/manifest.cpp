@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "graintrace/core/error.hpp"
 #include "graintrace/pipeline/diagnostics.hpp"
@@ -27,7 +28,7 @@ std::optional<std::size_t> Manifest::index_of(const std::string& name) const {
 
 namespace {
 
-const std::vector<std::string> k_top_keys = {"pipeline", "run_dir", "stages"};
+const std::vector<std::string> k_top_keys = {"pipeline", "run_dir", "stages", "variants"};
 const std::vector<std::string> k_stage_keys = {"program", "inputs", "outputs", "params", "sweep", "slurm"};
 /// sbatch options the slurm executor sets itself, which a stage's `slurm:` may not give.
 const std::vector<std::string> k_driver_sbatch_options = {"array", "chdir", "dependency", "error", "job-name",
@@ -169,6 +170,11 @@ StageDef read_stage(Checker& check, const YAML::Node& key, const YAML::Node& bod
         const auto slash = text.find('/');
         ref.stage = text.substr(0, slash);
         if (slash != std::string::npos) ref.output = text.substr(slash + 1);
+        constexpr std::string_view every = "[*]";
+        if (ref.stage.size() > every.size() && ref.stage.compare(ref.stage.size() - every.size(), every.size(), every) == 0) {
+          ref.stage.resize(ref.stage.size() - every.size());
+          ref.every_branch = true;
+        }
       }
       stage.inputs.push_back(std::move(ref));
     }
@@ -247,6 +253,52 @@ void check_references(Manifest& manifest, Checker& check) {
         check.error(ref.node, path, "stage '" + ref.stage + "' has no output '" + ref.output + "' (its outputs: " +
                                         join(producer->outputs) + ")");
     }
+  }
+}
+
+/// Reads `variants:`: a list of mappings "stage.key: [values]" naming existing stages, none
+/// of whose keys the stage also sweeps.
+void read_variants(Manifest& manifest, Checker& check, const YAML::Node& node) {
+  if (!node.IsSequence() || node.size() == 0) {
+    check.error(node, "variants", "expected a non-empty list of mappings {stage.key: [values]}, found " + kind_of(node));
+    return;
+  }
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    const YAML::Node entry = node[k];
+    const std::string path = "variants[" + std::to_string(k) + "]";
+    if (!entry.IsMap() || entry.size() == 0) {
+      check.error(entry, path, "expected a non-empty mapping {stage.key: [values]}, found " + kind_of(entry));
+      continue;
+    }
+    check.check_keys(entry, path, {});
+    VariantGroup group{entry, {}};
+    for (const auto& item : entry) {
+      if (!item.first.IsScalar()) continue;
+      const std::string name = item.first.Scalar();
+      const std::string key_path = path + "." + name;
+      const auto dot = name.find('.');
+      const std::string stage = dot == std::string::npos ? "" : name.substr(0, dot);
+      const StageDef* def = manifest.find(stage);
+      if (dot == std::string::npos || dot + 1 == name.size()) {
+        check.error(item.first, key_path, "expected stage.key (the stage and its parameter)");
+        continue;
+      }
+      if (def == nullptr) {
+        std::vector<std::string> names;
+        for (const auto& s : manifest.stages) names.push_back(s.name);
+        check.error(item.first, key_path, "unknown stage '" + stage + "' (stages: " + join(names) + ")");
+        continue;
+      }
+      const std::string key = name.substr(dot + 1);
+      if (!item.second.IsSequence() || item.second.size() == 0) {
+        check.error(item.second, key_path, "expected a non-empty list of values, found " + kind_of(item.second));
+        continue;
+      }
+      if (def->sweep.IsMap() && def->sweep[key])
+        check.error(item.first, key_path, "is also swept by stage " + stage + "; vary it in one place");
+      group.keys.push_back({stage, key, item.first, item.second});
+    }
+    manifest.variants.push_back(std::move(group));
   }
 }
 
@@ -360,6 +412,7 @@ Manifest load_manifest(const std::string& path) {
     for (const auto& item : stages) manifest.stages.push_back(read_stage(check, item.first, item.second, manifest_dir));
   }
   diagnostics.throw_if_any();
+  if (const auto variants = root["variants"]) read_variants(manifest, check, variants);
   check_references(manifest, check);
   diagnostics.throw_if_any();
   sort_stages(manifest, check);

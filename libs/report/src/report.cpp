@@ -3,6 +3,7 @@
 // that writes it) when they are absent or hold nothing to show.
 #include "graintrace/report/report.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <unistd.h>
@@ -126,6 +127,9 @@ double interpolate_log(const std::vector<double>& x, const std::vector<double>& 
   return k_nan;
 }
 
+// Spacing of the loading-curve samples in measures.yaml (curve.*), in −ε11.
+constexpr double k_curve_spacing = 0.005;
+
 // ---- the builder ----------------------------------------------------------------------------
 
 class Builder {
@@ -165,6 +169,7 @@ class Builder {
     doc_.sections.back().collapsed = true;
     out.document = std::move(doc_);
     out.figures = std::move(figures_);
+    cost_measures();
     out.measures.shape = shape_kind();
     for (const auto& role : order_) out.measures.inputs.emplace_back(role, inputs_.at(role).sha256);
     out.measures.measures = std::move(measures_);
@@ -212,6 +217,40 @@ class Builder {
   // compares with ("" none). Recorded where the tables compute it, so both say the same.
   void measure(std::string key, std::string label, std::string unit, double value, std::string paper_id = "") {
     measures_.push_back({std::move(key), std::move(label), std::move(unit), value, std::move(paper_id)});
+  }
+
+  // The loading curves q/p and e sampled every 0.5 % of −ε11 (linear between /series rows),
+  // so that runs can be compared curve against curve (gt-tradeoff's RMS errors).
+  void curve_measures(const LoadingSeries& series) {
+    const double end = series.axial(series.size() - 1);
+    std::size_t k = 0;
+    for (int n = 1; n * k_curve_spacing <= end * (1 + 1e-9); ++n) {
+      const double at = n * k_curve_spacing;
+      while (k + 2 < series.size() && series.axial(k + 1) < at) ++k;
+      const double s0 = series.axial(k), s1 = series.axial(std::min(k + 1, series.size() - 1));
+      const double f = s1 > s0 ? std::clamp((at - s0) / (s1 - s0), 0.0, 1.0) : 0.0;
+      const std::size_t k1 = std::min(k + 1, series.size() - 1);
+      auto lerp = [&](double y0, double y1) { return y0 + f * (y1 - y0); };
+      const double ratio0 = series.pressure[k] != 0 ? series.deviator_stress[k] / series.pressure[k] : k_nan;
+      const double ratio1 = series.pressure[k1] != 0 ? series.deviator_stress[k1] / series.pressure[k1] : k_nan;
+      const std::string tag = fmt::format("{:.4g}", at);
+      measure("curve.stress_ratio.at_" + tag, "q/p at −ε11 = " + format_percent(at, 3), "1", lerp(ratio0, ratio1));
+      measure("curve.void_ratio.at_" + tag, "void ratio at −ε11 = " + format_percent(at, 3), "1",
+              lerp(series.void_ratio[k], series.void_ratio[k1]));
+    }
+  }
+
+  // What each input stage cost (its /provenance/run; a stage resumed from checkpoints records
+  // its totals), for the speed-accuracy trade.
+  void cost_measures() {
+    for (const auto& role : order_) {
+      const InputFile& f = inputs_.at(role);
+      if (!f.has_provenance || !f.root().has("provenance/run")) continue;
+      const io::Group run = f.root().open_group("provenance/run");
+      measure("cost." + role + ".wall_seconds", role + " stage: wall seconds", "s", run.real_attribute("wall_seconds"));
+      if (run.has_attribute("cpu_seconds"))
+        measure("cost." + role + ".cpu_seconds", role + " stage: CPU seconds", "s", run.real_attribute("cpu_seconds"));
+    }
   }
 
   void figure(Section& s, FigureSpec spec, const std::string& caption) {
@@ -547,6 +586,7 @@ class Builder {
     measure("fig3.stress_ratio_end", "q/p at the end of loading", "1",
             series.pressure.back() != 0 ? series.deviator_stress.back() / series.pressure.back() : k_nan);
     measure("fig3.strain_end", "−ε11 at the end of loading", "1", series.axial(series.size() - 1));
+    curve_measures(series);
     Table t{"Peak friction angle φ = asin((σ1 − σ3)/(σ1 + σ3)), principal stresses of /series/stress",
             {"quantity", "ours (" + shape + ")", "paper: spheres", "paper: sphere-clusters"},
             {},
@@ -1122,19 +1162,13 @@ BuiltReport build_report(const std::vector<std::filesystem::path>& inputs, const
   return Builder(inputs, options, provenance).build();
 }
 
-void write_report(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& index_html,
-                  const ReportOptions& options, const Provenance& provenance) {
-  BuiltReport report = build_report(inputs, options, provenance);
-  // Say on the log, not only in the page, which parts the inputs could not fill.
-  for (const auto& section : report.document.sections)
-    for (const auto& block : section.blocks)
-      if (const auto* gap = std::get_if<NotAvailable>(&block))
-        spdlog::warn("section '{}': {} not filled: {}", section.title, gap->what, gap->why);
+void write_document(Document document, const std::vector<FigureSpec>& figures, const std::filesystem::path& index_html,
+                    const std::string& gnuplot, const std::vector<std::pair<std::string, std::string>>& extra_files) {
   const std::filesystem::path folder = index_html.has_parent_path() ? index_html.parent_path() : ".";
   StagedFolder out(folder);
-  const Plotter plotter(options.gnuplot);
+  const Plotter plotter(gnuplot);
   std::map<std::string, std::string> why_not;  // figure id -> reason ("" drawn)
-  for (const auto& figure : report.figures) {
+  for (const auto& figure : figures) {
     out.write_text("figures/" + figure.id + ".csv", figure.csv());
     const std::string svg = "figures/" + figure.id + ".svg", png = "figures/" + figure.id + ".png";
     const auto svg_temp = out.stage(svg), png_temp = out.stage(png);
@@ -1146,24 +1180,36 @@ void write_report(const std::vector<std::filesystem::path>& inputs, const std::f
     }
     why_not[figure.id] = why;
   }
-  for (auto& section : report.document.sections)
+  for (auto& section : document.sections)
     for (auto& block : section.blocks)
       if (auto* f = std::get_if<FigureBlock>(&block)) {
         f->why_not = why_not.at(f->id);
         f->drawn = f->why_not.empty();
       }
-  if (!plotter.available()) {
-    auto& first = report.document.sections.front();
+  if (!plotter.available() && !document.sections.empty()) {
+    auto& first = document.sections.front();
     first.blocks.insert(first.blocks.begin(),
                         NotAvailable{"Figures", "figures could not be drawn: " + plotter.why_unavailable() +
                                                     "; the tables are complete and each figure's data is in figures/*.csv"});
   }
   std::filesystem::path markdown = index_html;
   markdown.replace_extension(".md");
-  out.write_text(markdown.filename().string(), report.document.markdown());
-  out.write_text("measures.yaml", measures_yaml(report.measures));
-  out.write_text(index_html.filename().string(), report.document.html());
+  out.write_text(markdown.filename().string(), document.markdown());
+  for (const auto& [name, text] : extra_files) out.write_text(name, text);
+  out.write_text(index_html.filename().string(), document.html());
   out.commit(index_html.filename().string());
+}
+
+void write_report(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& index_html,
+                  const ReportOptions& options, const Provenance& provenance) {
+  BuiltReport report = build_report(inputs, options, provenance);
+  // Say on the log, not only in the page, which parts the inputs could not fill.
+  for (const auto& section : report.document.sections)
+    for (const auto& block : section.blocks)
+      if (const auto* gap = std::get_if<NotAvailable>(&block))
+        spdlog::warn("section '{}': {} not filled: {}", section.title, gap->what, gap->why);
+  write_document(std::move(report.document), report.figures, index_html, options.gnuplot,
+                 {{"measures.yaml", measures_yaml(report.measures)}});
 }
 
 }  // namespace graintrace::report

@@ -57,7 +57,7 @@ std::string resume_key(const Provenance& provenance) {
 }
 
 void write_checkpoint(const std::filesystem::path& path, const dem::KernelImage& image, const std::string& key,
-                      std::int64_t next_snapshot, const Provenance& provenance,
+                      std::int64_t next_snapshot, const Provenance& provenance, double wall_seconds, double cpu_seconds,
                       const std::function<void(const io::Group&)>& write_records) {
   io::AtomicOutput output(path);
   {
@@ -76,7 +76,7 @@ void write_checkpoint(const std::filesystem::path& path, const dem::KernelImage&
     const auto step = image.integers.find("system/step");
     stage.set_attribute("step", step != image.integers.end() && !step->second.empty() ? step->second[0] : std::int64_t{-1});
     stage.set_attribute("next_snapshot", next_snapshot);
-    io::write_provenance(root, provenance, 0.0);
+    io::write_provenance(root, provenance, wall_seconds, cpu_seconds);
     file.close();
   }
   output.commit();
@@ -96,6 +96,9 @@ std::optional<Checkpoint> read_checkpoint(const std::filesystem::path& path, con
   Checkpoint checkpoint;
   checkpoint.step = stage.integer_attribute("step");
   checkpoint.next_snapshot = stage.integer_attribute("next_snapshot");
+  const io::Group run = root.open_group("provenance/run");
+  checkpoint.wall_seconds = run.real_attribute("wall_seconds");
+  if (run.has_attribute("cpu_seconds")) checkpoint.cpu_seconds = run.real_attribute("cpu_seconds");
   const io::Group reals = root.open_group("kernel/real");
   for (const auto& name : reals.children()) checkpoint.image.reals[entry_name(name)] = reals.read<double>(name);
   const io::Group integers = root.open_group("kernel/integer");
@@ -113,9 +116,10 @@ std::optional<Checkpoint> read_checkpoint(const std::filesystem::path& path, con
   }
 }
 
-Checkpointer::Checkpointer(const std::filesystem::path& output, const Provenance& provenance, double minutes)
+Checkpointer::Checkpointer(const std::filesystem::path& output, const Provenance& provenance, double minutes,
+                           std::chrono::steady_clock::time_point started)
     : path_(checkpoint_path(output)), provenance_(provenance), key_(resume_key(provenance)), minutes_(minutes),
-      last_(std::chrono::steady_clock::now()) {
+      last_(std::chrono::steady_clock::now()), started_(started) {
   if (!(minutes >= 0)) throw bad_input("key 'checkpoint_minutes': must not be negative");
   if (minutes_ > 0) {
     struct sigaction action {};
@@ -134,6 +138,8 @@ std::optional<std::int64_t> Checkpointer::resume(dem::Simulation& simulation,
   } catch (const Error& e) {
     throw bad_input(path_.string() + ": damaged checkpoint (" + e.what() + "); " + start_over_hint(path_));
   }
+  prior_wall_ = checkpoint->wall_seconds;
+  prior_cpu_ = checkpoint->cpu_seconds;
   spdlog::info("resumed from {} at step {}", path_.string(), checkpoint->step);
   return checkpoint->next_snapshot;
 }
@@ -147,13 +153,19 @@ bool Checkpointer::due() const {
 void Checkpointer::write(const dem::Simulation& simulation, std::int64_t next_snapshot,
                          const std::function<void(const io::Group&)>& write_records) {
   const dem::KernelImage image = dem::capture(simulation);
-  write_checkpoint(path_, image, key_, next_snapshot, provenance_, write_records);
+  write_checkpoint(path_, image, key_, next_snapshot, provenance_, wall_seconds(), cpu_seconds(), write_records);
   last_ = std::chrono::steady_clock::now();
   if (const int sig = g_stop_signal; sig != 0)
     throw Error(static_cast<ExitCode>(128 + sig),
                 std::string(sig == SIGINT ? "SIGINT" : "SIGTERM") + " received: stopped with a checkpoint in " +
                     path_.string() + "; run the same command again to resume from it");
 }
+
+double Checkpointer::wall_seconds() const {
+  return prior_wall_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+double Checkpointer::cpu_seconds() const { return prior_cpu_ + process_cpu_seconds(); }
 
 void Checkpointer::remove() const {
   std::error_code ignored;

@@ -291,7 +291,7 @@ void log_timing(const dem::Simulation& simulation, std::size_t particles, std::i
 }
 
 void write_state_file(const std::filesystem::path& path, const dem::System& system, const geom::Mat3& reference_lattice,
-                      const std::string& stage, const Provenance& provenance, double wall_seconds,
+                      const std::string& stage, const Provenance& provenance, double wall_seconds, double cpu_seconds,
                       const std::function<void(const io::Group&)>& extra) {
   io::AtomicOutput output(path);
   {
@@ -300,7 +300,7 @@ void write_state_file(const std::filesystem::path& path, const dem::System& syst
     io::stamp(root, io::schema("graintrace.state"), provenance.program, provenance.version);
     write_state(root, system, reference_lattice, stage);
     if (extra) extra(root);
-    io::write_provenance(root, provenance, wall_seconds);
+    io::write_provenance(root, provenance, wall_seconds, cpu_seconds);
     file.close();
   }
   output.commit();

@@ -57,6 +57,9 @@ struct AppContext {
 /// The current time as ISO 8601 UTC ("2026-12-14T21:08:49Z").
 [[nodiscard]] std::string utc_now();
 
+/// CPU seconds (user + system, every thread) this process has used so far (getrusage).
+[[nodiscard]] double process_cpu_seconds();
+
 /// Parses argv, runs `body`, and returns the exit code; never throws.
 int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void(AppContext&)>& body);
 

@@ -6,8 +6,11 @@
 
 namespace graintrace::io {
 
-/// Writes /provenance, /provenance/inputs/<k> and /provenance/run; `wall_seconds` since start.
-void write_provenance(const Group& root, const Provenance& provenance, double wall_seconds);
+/// Writes /provenance, /provenance/inputs/<k> and /provenance/run: `wall_seconds` and
+/// `cpu_seconds` the stage took (a resumed stage passes its totals over every run, see
+/// stages::Checkpointer; the default CPU time is this process's).
+void write_provenance(const Group& root, const Provenance& provenance, double wall_seconds,
+                      double cpu_seconds = process_cpu_seconds());
 /// Reads them back (run fields included).
 [[nodiscard]] Provenance read_provenance(const Group& root);
 

@@ -24,6 +24,7 @@ struct AttributeRule {
   std::string name;
   Dtype dtype;
   std::vector<std::string> shape;  ///< empty: scalar
+  bool required = true;            ///< `required: false`: absent in files of older writers
 };
 
 /// A group that must exist, with its required attributes.

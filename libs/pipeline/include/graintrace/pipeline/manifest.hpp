@@ -21,6 +21,7 @@ struct InputRef {
   std::string stage;            ///< producing stage ("" for a file outside the run)
   std::string output;           ///< the producing stage's output file name
   std::filesystem::path file;   ///< outside file, relative to the manifest's folder resolved
+  bool every_branch = false;    ///< "STAGE[*]" or "STAGE[*]/FILE": the output of each of its branches
 };
 
 /// One stage as written in the manifest.
@@ -36,12 +37,28 @@ struct StageDef {
   std::vector<std::string> sbatch_options;  ///< from `slurm:`, as sbatch arguments ("--time=1:00:00")
 };
 
+/// One key of a `variants:` entry: "stage.key: [values]".
+struct VariantKey {
+  std::string stage;  ///< the stage whose parameter it sets
+  std::string key;    ///< the parameter
+  YAML::Node key_node;
+  YAML::Node values;  ///< non-empty list
+};
+
+/// One entry of `variants:`: its keys' values are combined (cartesian product); each
+/// combination is one variant of the whole pipeline, which overrides the stages' params.
+struct VariantGroup {
+  YAML::Node node;
+  std::vector<VariantKey> keys;
+};
+
 /// A validated manifest.
 struct Manifest {
   std::string source;             ///< manifest path as given, used in every message
   std::string pipeline;           ///< pipeline name
   std::filesystem::path run_dir;  ///< run folder, relative to the working directory
   std::vector<StageDef> stages;   ///< topological order: producers before consumers
+  std::vector<VariantGroup> variants;  ///< `variants:`, in order (empty when absent)
 
   /// The stage called `name`, or nullptr.
   [[nodiscard]] const StageDef* find(const std::string& name) const;

@@ -2,7 +2,11 @@
 // its declared parameters (`<program> --describe-params`), checks the manifest's params and
 // sweeps against them, and expands sweeps into branches: a swept stage becomes one stage per
 // combination of values ("compact[friction=0.1]", folder "compact@friction=0.1"), and every
-// stage downstream of it is expanded per branch too. Stages are in topological order.
+// stage downstream of it is expanded per branch too. `variants:` (one setting at a time about
+// the stages' params) add branches the same way, but only to the stages a variant reaches: the
+// reference branches come first, and a stage upstream of every varied one is shared. An input
+// "STAGE[*]" reads the output of every branch of STAGE, in plan order, without expanding the
+// reader. Stages are in topological order.
 #pragma once
 #include <cstddef>
 #include <filesystem>

@@ -33,6 +33,12 @@ struct BuiltReport {
 [[nodiscard]] BuiltReport build_report(const std::vector<std::filesystem::path>& inputs, const ReportOptions& options,
                                        const Provenance& provenance);
 
+/// Writes `document` into the folder of `index_html`, atomically: figures/<id>.csv, .svg and
+/// .png for each figure (drawn by `gnuplot`; a figure that cannot be drawn keeps its CSV and
+/// says why), the Markdown twin (index.md), `extra_files` (name -> text), and index_html last.
+void write_document(Document document, const std::vector<FigureSpec>& figures, const std::filesystem::path& index_html,
+                    const std::string& gnuplot, const std::vector<std::pair<std::string, std::string>>& extra_files = {});
+
 /// Builds and writes the report folder of `index_html` (its Markdown twin and measures.yaml
 /// beside it).
 void write_report(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& index_html,

@@ -19,9 +19,10 @@ namespace graintrace::stages {
 /// What must match for a checkpoint to be resumed: program version, parameters, input hashes.
 [[nodiscard]] std::string resume_key(const Provenance& provenance);
 
-/// Writes a checkpoint atomically; `write_records` fills /records.
+/// Writes a checkpoint atomically; `write_records` fills /records. `wall_seconds` and
+/// `cpu_seconds` are the stage's totals so far (/provenance/run), which a resumed run adds to.
 void write_checkpoint(const std::filesystem::path& path, const dem::KernelImage& image, const std::string& key,
-                      std::int64_t next_snapshot, const Provenance& provenance,
+                      std::int64_t next_snapshot, const Provenance& provenance, double wall_seconds, double cpu_seconds,
                       const std::function<void(const io::Group&)>& write_records);
 
 /// A checkpoint read back.
@@ -29,6 +30,8 @@ struct Checkpoint {
   dem::KernelImage image;
   std::int64_t next_snapshot = 0;
   std::int64_t step = 0;
+  double wall_seconds = 0;  ///< the stage's wall time up to the checkpoint, over every run
+  double cpu_seconds = 0;   ///< and its CPU time (0 in checkpoints of writers before it)
 };
 /// Reads the checkpoint at `path` when it exists and its key matches `key` (otherwise nullopt,
 /// with a log line saying why); `read_records` reads /records.
@@ -44,8 +47,9 @@ struct Checkpoint {
 class Checkpointer {
  public:
   /// Checkpoints of `output` every `minutes` (0: none, and the signals keep their default
-  /// action; negative: bad_input).
-  Checkpointer(const std::filesystem::path& output, const Provenance& provenance, double minutes);
+  /// action; negative: bad_input); `started` is when the stage started, for its cost.
+  Checkpointer(const std::filesystem::path& output, const Provenance& provenance, double minutes,
+               std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now());
   /// Restores `simulation` and, through `read_records`, the stage's records from a checkpoint
   /// of this very run; returns its next_snapshot counter, or nullopt when there is none.
   [[nodiscard]] std::optional<std::int64_t> resume(dem::Simulation& simulation,
@@ -59,6 +63,10 @@ class Checkpointer {
              const std::function<void(const io::Group&)>& write_records);
   /// Removes the checkpoint file, if any.
   void remove() const;
+  /// The stage's wall and CPU seconds so far over every run of it: this run's plus those
+  /// recorded in the checkpoint it resumed from (for /provenance/run of the output).
+  [[nodiscard]] double wall_seconds() const;
+  [[nodiscard]] double cpu_seconds() const;
 
  private:
   std::filesystem::path path_;
@@ -66,6 +74,8 @@ class Checkpointer {
   std::string key_;
   double minutes_;
   std::chrono::steady_clock::time_point last_;
+  std::chrono::steady_clock::time_point started_;
+  double prior_wall_ = 0, prior_cpu_ = 0;  ///< cost of the runs before this one (from the checkpoint)
 };
 
 }  // namespace graintrace::stages

@@ -135,9 +135,10 @@ void check_cell_for_strain(const dem::Simulation& simulation, const dem::System&
 void check_step_budget(double expected_steps, std::int64_t max_steps, const std::string& what);
 
 /// Writes `system` as a state file (schema graintrace.state) atomically, with provenance;
-/// `extra` may add the stage's own groups to the root.
+/// `extra` may add the stage's own groups to the root; wall and CPU seconds are the stage's
+/// totals (stages::Checkpointer).
 void write_state_file(const std::filesystem::path& path, const dem::System& system, const geom::Mat3& reference_lattice,
-                      const std::string& stage, const Provenance& provenance, double wall_seconds,
+                      const std::string& stage, const Provenance& provenance, double wall_seconds, double cpu_seconds,
                       const std::function<void(const io::Group&)>& extra = {});
 
 }  // namespace graintrace::stages
