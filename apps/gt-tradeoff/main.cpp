@@ -15,8 +15,8 @@ using namespace graintrace;
 int main(int argc, char** argv) {
   AppSpec spec;
   spec.name = "gt-tradeoff";
-  spec.summary = "The speed-accuracy trade of a study's branches: -i report/measures.yaml -i "
-                 "report@key=value/measures.yaml ... -o tradeoff/index.html";
+  spec.summary = "The speed-accuracy trade of a study's branches: -i report/index.html -i "
+                 "report@key=value/index.html ... (or their measures.yaml) -o tradeoff/index.html";
   spec.min_inputs = 2;
   spec.max_inputs = 10000;
   spec.params.string("cost_key", "cost.triax.cpu_seconds", "the measure that is each branch's cost")
@@ -31,7 +31,10 @@ int main(int argc, char** argv) {
     std::vector<report::TradeRun> runs;
     for (const auto& input : context.inputs) {
       report::TradeRun run;
-      run.measures = report::read_measures(input);
+      // A report's index.html stands for the measures.yaml gt-report writes beside it (the
+      // driver passes a stage's declared output: `inputs: ['report[*]']`).
+      const auto file = input.extension() == ".html" ? input.parent_path() / "measures.yaml" : input;
+      run.measures = report::read_measures(file);
       const std::string folder = std::filesystem::absolute(input).parent_path().filename().string();
       run.settings = report::branch_settings(folder);
       std::string name;

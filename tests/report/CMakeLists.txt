@@ -4,12 +4,12 @@
 # tests/analysis_io (read-only).
 add_executable(graintrace_report_tests
   ${CMAKE_SOURCE_DIR}/tests/analysis_io/triax_fixture.cpp report_fixture.cpp
-  test_units.cpp test_report.cpp test_compare.cpp test_xdmf.cpp)
+  test_units.cpp test_report.cpp test_compare.cpp test_tradeoff.cpp test_xdmf.cpp)
 target_include_directories(graintrace_report_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/analysis_io)
 target_link_libraries(graintrace_report_tests
   PRIVATE graintrace::report GTest::gtest_main graintrace_warnings)
 target_compile_definitions(graintrace_report_tests PRIVATE GT_BIN_DIR="$<TARGET_FILE_DIR:gt-report>")
-add_dependencies(graintrace_report_tests gt-report gt-compare gt-xdmf)
+add_dependencies(graintrace_report_tests gt-report gt-compare gt-tradeoff gt-xdmf)
 if(TARGET gt-journal)  # the end-to-end case with a real gt-journal output
   add_dependencies(graintrace_report_tests gt-journal)
   target_compile_definitions(graintrace_report_tests PRIVATE GT_HAVE_GT_JOURNAL=1)

@@ -90,14 +90,19 @@ std::vector<std::pair<std::string, std::string>> branch_settings(const std::stri
   const auto at = folder.find('@');
   if (at == std::string::npos) return out;
   const std::string label = folder.substr(at + 1);
+  // Items are split at commas; an item without '=' continues the value before it (a list value).
   std::size_t begin = 0;
-  while (begin <= label.size()) {
+  while (true) {
     const auto comma = label.find(',', begin);
     const std::string item = label.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
     const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
+    if (eq == std::string::npos && !out.empty()) {
+      out.back().second += "," + item;
+    } else if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
       throw bad_input(folder + ": not a branch folder of gt-run (expected <stage>@key=value[,key=value...])");
-    out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+    } else {
+      out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+    }
     if (comma == std::string::npos) break;
     begin = comma + 1;
   }
@@ -183,7 +188,9 @@ TradeStudy tradeoff_study(const std::vector<TradeRun>& runs, const TradeOptions&
     for (const auto& entry : options.finest) {
       const auto eq = entry.find('=');
       if (eq == std::string::npos) throw bad_input("key 'finest': '" + entry + "' is not key=value");
-      if (entry.substr(0, eq) != axis) continue;
+      bool on_axis = false;
+      for (const auto& [key, value] : runs[axes[axis].front()].settings) on_axis = on_axis || key == entry.substr(0, eq);
+      if (!on_axis) continue;
       const std::string value = entry.substr(eq + 1);
       bool found = false;
       for (const auto m : members)

@@ -30,8 +30,9 @@ struct TradeRun {
 struct TradeOptions {
   std::string cost_key = "cost.triax.cpu_seconds";  ///< the measure that is the branch's cost
   std::string seed_key = "seed";                     ///< a branch varying only this key is a seed
-  /// Per axis, the setting the others are measured against ("key=value", or "key=reference");
-  /// an axis not listed is measured against its most expensive setting.
+  /// Per axis, the setting the others are measured against ("key=value", or "key=reference";
+  /// an axis of several keys is named by any of them); an axis not listed is measured against
+  /// its most expensive setting.
   std::vector<std::string> finest;
 };
 
