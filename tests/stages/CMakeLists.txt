@@ -1,5 +1,5 @@
 # gt-compact and gt-triax run as users run them, on tiny scenes.
-add_executable(graintrace_stages_tests test_programs.cpp test_tracks.cpp test_progress.cpp)
+add_executable(graintrace_stages_tests test_programs.cpp test_tracks.cpp test_progress.cpp test_journal.cpp)
 target_link_libraries(graintrace_stages_tests PRIVATE graintrace::stages GTest::gtest_main graintrace_warnings)
 target_compile_definitions(graintrace_stages_tests PRIVATE GT_BIN_DIR="$<TARGET_FILE_DIR:gt-triax>")
 add_dependencies(graintrace_stages_tests gt-pack gt-compact gt-triax gt-journal)  # gt-journal checks a journal is consistent
