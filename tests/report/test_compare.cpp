@@ -73,6 +73,20 @@ TEST(GtCompare, MeanScatterAndBoundsOverTheRuns) {
   EXPECT_TRUE(contains(md1, "— (one run)"));
 }
 
+// A bound is judged over the runs that give the value: a run without it is counted, not failed.
+TEST(GtCompare, ABoundIsJudgedOverTheRunsThatGiveTheValue) {
+  write_set("partial@seed=1/measures.yaml", 22.0, 2.0e-4, 0.03);
+  report::MeasureSet without;
+  without.shape = "spheres";
+  without.measures = {{"fig3.peak_friction_angle", "peak friction angle φ", "deg", 23.0, "fig3.peak_friction_angle.spheres"}};
+  write_text("partial@seed=2/measures.yaml", report::measures_yaml(without));
+  const auto r = run_program(
+      "gt-compare -i partial@seed=1/measures.yaml -i partial@seed=2/measures.yaml -o partial/index.html");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = read_text(scratch("partial/index.md"));
+  EXPECT_TRUE(contains(md, "| 0.0002 | — | 1 | 0.0002 | — (one run) | < 0.0003 | — | yes (the 1 of 2 runs that give it) |")) << md;
+}
+
 // The paper's two assemblies side by side: two sphere runs and one cluster run. Each shape
 // is compared with its own column of the paper (the sphere rows with table2.spheres.*, the
 // cluster rows with table2.contacts.*), and the shapes' means stand beside each other.

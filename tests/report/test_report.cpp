@@ -167,7 +167,8 @@ void write_graph_input(const std::string& name) {
         fc.set_attribute("reference_strain", 0.06);  // s = -eps11 (graph.yaml version 2)
         fc.set_attribute("hop_distance", std::int64_t{6});
         fc.set_attribute("top_fraction", 0.1);
-        fc.write("elapsed_strain", std::vector<double>{0.001, 0.02}, {2}, "1");
+        // 0.1 % overshot by one step's strain at the paper's rate, as a real snapshot is.
+        fc.write("elapsed_strain", std::vector<double>{0.001 + 1.1e-7, 0.02}, {2}, "1");
         fc.write("rho", std::vector<double>{0.55, 0.0375}, {2}, "1");
         fc.write_strings("snapshot", {"0b", "1a"}, "");
         fc.write("shared_chains", std::vector<std::int64_t>{3, 1}, {2}, "");

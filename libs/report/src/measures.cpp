@@ -181,9 +181,13 @@ Table runs_table(const std::vector<const MeasureSet*>& sets, const std::vector<s
       row.push_back(paper_cell(p));
       row.push_back(p.relation == "<" || p.value == 0 ? "—" : format_number(mean / p.value, 3));
       if (p.relation == "<") {
-        bool all = !finite.empty() && finite.size() == sets.size();
+        // Judged over the runs that give the value; a run that cannot give it is named, not failed.
+        bool all = !finite.empty();
         for (double v : finite) all = all && v < p.value;
-        row.push_back(all ? "yes" : "NO");
+        const std::string of = finite.size() == sets.size() ? ""
+                                                             : " (the " + std::to_string(finite.size()) + " of " +
+                                                                   std::to_string(sets.size()) + " runs that give it)";
+        row.push_back(finite.empty() ? "—" : (all ? "yes" : "NO") + of);
       } else {
         row.push_back("—");
       }

@@ -1111,17 +1111,24 @@ class Builder {
             {},
             {false, false, false, false, true},
             "The paper's reference is −ε11 = " + format_percent(pv("fig10.reference_strain").value, 2) + "."};
-    bool first_large = true;
+    // A snapshot is taken at the first step at or past its strain, so an elapsed strain
+    // misses its nominal value by up to a step's strain (1e-7 at the paper's rate): the
+    // paper's 0.1 % and 1 % are matched within 10 %.
+    auto at_least = [](double e, double nominal) { return e >= 0.9 * nominal; };
+    auto near = [](double e, double nominal) { return std::abs(e - nominal) <= 0.1 * nominal; };
+    bool first_small = true, first_large = true;
     for (std::size_t k = 0; k < elapsed.size(); ++k) {
-      if (std::abs(elapsed[k] - 0.001) < 1e-9)
+      const bool small = near(elapsed[k], 0.001), large = at_least(elapsed[k], 0.01);
+      if (small && first_small)
         measure("fig10.rho_at_0.001", "Spearman ρ of dominant chains after Δε11 = 0.1 %", "1", rho[k], "fig10.rho_at_0.001");
-      else if (elapsed[k] >= 0.01 && first_large)
+      else if (large && first_large)
         measure("fig10.rho_at_0.01", "Spearman ρ of dominant chains after Δε11 = " + format_percent(elapsed[k], 3), "1",
                 rho[k], "fig10.rho_at_0.01");
-      if (elapsed[k] >= 0.01) first_large = false;
+      if (small) first_small = false;
+      if (large) first_large = false;
       std::string paper = "—";
-      if (std::abs(elapsed[k] - 0.001) < 1e-9) paper = paper_text("fig10.rho_at_0.001");
-      else if (elapsed[k] >= 0.01) paper = paper_text("fig10.rho_at_0.01");
+      if (small) paper = paper_text("fig10.rho_at_0.001");
+      else if (large) paper = paper_text("fig10.rho_at_0.01");
       t.rows.push_back({later[k], format_number(elapsed[k], 3), format_number(rho[k], 3),
                         format_count(shared[k]) + " / " + format_count(union_size[k]), paper});
     }
