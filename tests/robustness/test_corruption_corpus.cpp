@@ -16,7 +16,9 @@ namespace {
 
 std::string original() {
   const auto path = dir() / "good.h5";
-  if (!fs::exists(path)) EXPECT_EQ(run("gt-pack --log-level error --set count=20 -o good.h5").exit_code, 0);
+  if (!fs::exists(path)) {
+    EXPECT_EQ(run("gt-pack --log-level error --set count=20 -o good.h5").exit_code, 0);
+  }
   return read_text(path);
 }
 
@@ -78,6 +80,27 @@ TEST(CorruptionCorpus, DamagedStringHeap) {
       }
   EXPECT_FALSE(fs::exists(dir() / "never.h5"));
   std::cout << "heap: " << tally.valid << " still valid, " << tally.refused << " refused\n";
+}
+
+// A variable-length string's stored length damaged to 4.2e9 (its 4 bytes sit just before the
+// global heap's address in the attribute): HDF5 1.10 then loops allocating memory, in h5dump
+// too. The reader's structure check bounds its memory and refuses the file at once.
+TEST(CorruptionCorpus, StringLengthDamagedToGigabytesIsRefusedNotAHang) {
+  const std::string good = original();
+  const auto heap = good.find("GCOL");
+  ASSERT_NE(heap, std::string::npos);
+  std::string address(8, '\0');
+  for (std::size_t b = 0; b < 8; ++b) address[b] = static_cast<char>((static_cast<std::uint64_t>(heap) >> (8 * b)) & 0xff);
+  int damaged = 0;
+  for (auto at = good.find(address); at != std::string::npos; at = good.find(address, at + 1)) {
+    if (at < 4) continue;
+    std::string bad = good;
+    for (std::size_t b = 0; b < 4; ++b) bad[at - 4 + b] = static_cast<char>("\xbe\xb0\x70\xfa"[b]);
+    Tally tally;
+    expect_survives("gt-inspect", bad, "length" + std::to_string(damaged++) + ".h5", tally);
+    if (damaged == 3) break;
+  }
+  EXPECT_GT(damaged, 0) << "no string referring to the first heap collection";
 }
 
 TEST(CorruptionCorpus, ZeroedBlocksAndTruncations) {

@@ -1,15 +1,18 @@
 // The one file that calls H5?close; everything else holds Handles.
 #include "graintrace/io/h5.hpp"
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <vector>
 #include <atomic>
 #include <cstdlib>
+#include <fstream>
 #include <numeric>
 
 #include "graintrace/core/error.hpp"
@@ -165,10 +168,13 @@ void Handle::reset() {
 
 namespace {
 // HDF5 1.10 trusts the sizes and indices in a file's global heap (variable-length strings:
-// every `unit` and provenance attribute) and can crash reading a damaged one. So before a
-// file is read, a child process reads its whole structure: every object and attribute and
-// every string dataset. A crash there becomes a bad_input naming the file.
-herr_t read_attribute_cb(hid_t location, const char* name, const H5A_info_t*, void*) {
+// every `unit` and provenance attribute) and can crash reading a damaged one, or loop
+// allocating memory when a string's stored length is damaged (4 bytes flipped made it
+// 4.2e9). So before a file is read, a child process reads its whole structure: every object
+// and attribute and every string dataset, with its memory and time bounded (no string in a
+// file is longer than the file). A crash, a failed read or a limit reached there becomes a
+// bad_input naming the file.
+herr_t read_attribute_cb(hid_t location, const char* name, const H5A_info_t*, void* failed) {
   const hid_t attribute = H5Aopen(location, name, H5P_DEFAULT);
   if (attribute < 0) return 0;
   const hid_t type = H5Aget_type(attribute), space = H5Aget_space(attribute);
@@ -178,6 +184,7 @@ herr_t read_attribute_cb(hid_t location, const char* name, const H5A_info_t*, vo
     if (H5Tis_variable_str(type) > 0) {
       std::vector<char*> texts(static_cast<std::size_t>(count), nullptr);
       if (H5Aread(attribute, type, texts.data()) >= 0) H5Dvlen_reclaim(type, space, H5P_DEFAULT, texts.data());
+      else *static_cast<bool*>(failed) = true;
     } else {
       std::vector<unsigned char> bytes(static_cast<std::size_t>(count) * size);
       (void)H5Aread(attribute, type, bytes.data());
@@ -189,10 +196,10 @@ herr_t read_attribute_cb(hid_t location, const char* name, const H5A_info_t*, vo
   return 0;
 }
 
-herr_t read_object_cb(hid_t file, const char* name, const H5O_info_t* info, void*) {
+herr_t read_object_cb(hid_t file, const char* name, const H5O_info_t* info, void* failed) {
   const hid_t object = H5Oopen(file, name, H5P_DEFAULT);
   if (object < 0) return 0;
-  H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, nullptr, read_attribute_cb, nullptr);
+  H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, nullptr, read_attribute_cb, failed);
   if (info->type == H5O_TYPE_DATASET) {
     const hid_t type = H5Dget_type(object), space = H5Dget_space(object);
     const hssize_t count = H5Sget_simple_extent_npoints(space);
@@ -200,6 +207,8 @@ herr_t read_object_cb(hid_t file, const char* name, const H5O_info_t* info, void
       std::vector<char*> texts(static_cast<std::size_t>(count), nullptr);
       if (H5Dread(object, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, texts.data()) >= 0)
         H5Dvlen_reclaim(type, space, H5P_DEFAULT, texts.data());
+      else
+        *static_cast<bool*>(failed) = true;
     }
     H5Sclose(space);
     H5Tclose(type);
@@ -210,20 +219,41 @@ herr_t read_object_cb(hid_t file, const char* name, const H5O_info_t* info, void
 
 void require_structure_readable(const std::string& name) {
   std::fflush(nullptr);
+  std::error_code ignored;
+  const std::uintmax_t size = std::filesystem::file_size(name, ignored);
+  const auto file_size = static_cast<rlim_t>(ignored ? 0 : size);
+  // What reading a sound file can need: its strings (each at most the file's size) and the
+  // library's own buffers; and time at a pessimistic 5 MB/s.
+  const rlim_t memory_limit = 4 * file_size + (rlim_t{512} << 20);
+  const unsigned seconds = 60 + static_cast<unsigned>(file_size / (5u << 20));
   const pid_t child = ::fork();
   if (child < 0) return;  // cannot check; read as before
   if (child == 0) {
+    // The child's address space is the parent's (copy on write): bound what it adds.
+    long pages = 0;
+    std::ifstream("/proc/self/statm") >> pages;
+    const rlim_t limit = static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE)) + memory_limit;
+    const rlimit address_space{limit, limit};
+    (void)::setrlimit(RLIMIT_AS, &address_space);
+    ::alarm(seconds);
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    bool failed = false;
     const hid_t file = H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (file >= 0) H5Ovisit2(file, H5_INDEX_NAME, H5_ITER_INC, read_object_cb, nullptr, H5O_INFO_BASIC);
-    ::_exit(0);  // no library shutdown: nothing was written
+    if (file >= 0) H5Ovisit2(file, H5_INDEX_NAME, H5_ITER_INC, read_object_cb, &failed, H5O_INFO_BASIC);
+    ::_exit(failed ? 3 : 0);  // no library shutdown: nothing was written
   }
   int status = 0;
   while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
   }
+  if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
+    throw bad_input(name + ": damaged file structure (reading it took over " + std::to_string(seconds) +
+                    " s); regenerate the file");
   if (WIFSIGNALED(status))
     throw bad_input(name + ": damaged file structure (the HDF5 library crashed reading it, signal " +
                     std::to_string(WTERMSIG(status)) + "); regenerate the file");
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 3)
+    throw bad_input(name + ": damaged file structure (a string in it cannot be read within " +
+                    std::to_string(memory_limit >> 20) + " MiB); regenerate the file");
 }
 }  // namespace
 
