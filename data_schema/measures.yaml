@@ -6,7 +6,9 @@ version: 1
 description: >
   Top-level keys: schema (graintrace.measures), version (1), shape ("spheres", "clusters" or
   "" when the report had no triax or state file), inputs (mapping role -> SHA-256 of the
-  report's input files: triax, journal, kinematics, graph, compacted) and measures, a list of
+  report's input files: triax, journal, kinematics, graph, compacted), parameters (mapping
+  role -> the canonical parameter YAML its stage ran with, from its /provenance; optional, absent
+  in files of gt-report before it) and measures, a list of
   mappings {key, value, unit, paper, label}. key is stable across versions of gt-report and
   unique in a file; value is a float64 written with 17 significant digits (.nan where the
   inputs could not give it); unit is "1" (dimensionless), "deg", "Pa" or "s"; paper is the id of

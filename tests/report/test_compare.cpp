@@ -40,6 +40,7 @@ TEST(Measures, YamlRoundTripKeepsEveryBitAndNaN) {
   report::MeasureSet set;
   set.shape = "clusters";
   set.inputs = {{"journal", "ff"}};
+  set.parameters = {{"journal", "collision_filter: true\nrate_edges: [0.0, 0.01]\n"}};
   set.measures = {{"a", "first", "1", 0.1 + 0.2, ""}, {"b", "second", "deg", std::nan(""), "fig3.peak_friction_angle.clusters"}};
   write_text("round/measures.yaml", report::measures_yaml(set));
   const report::MeasureSet back = report::read_measures(scratch("round/measures.yaml"));
@@ -49,6 +50,10 @@ TEST(Measures, YamlRoundTripKeepsEveryBitAndNaN) {
   EXPECT_EQ(back.measures[1].paper, "fig3.peak_friction_angle.clusters");
   EXPECT_EQ(back.shape, "clusters");
   EXPECT_EQ(back.inputs, set.inputs);
+  EXPECT_EQ(back.parameters, set.parameters);
+  EXPECT_EQ(back.parameter("collision_filter"), "true");
+  EXPECT_EQ(back.parameter("rate_edges"), "[0.0, 0.01]");
+  EXPECT_EQ(back.parameter("absent"), "");
 }
 
 TEST(GtCompare, MeanScatterAndBoundsOverTheRuns) {

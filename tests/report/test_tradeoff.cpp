@@ -43,7 +43,11 @@ report::TradeRun run(const std::string& folder, report::MeasureSet s) {
 /// Reference (I 3e-4, cost 100), seeds 2 and 3, and the axis inertial_number: 1e-2 (cost 10,
 /// far), 1e-3 (cost 40, close), 1e-4 (cost 300, the finest by cost).
 std::vector<report::TradeRun> study_runs() {
-  return {run("report", set(100, 22.0, 0.50, 0.70)),
+  report::MeasureSet reference = set(100, 22.0, 0.50, 0.70);
+  // The reference's parameters as gt-report copies them from its inputs' provenance: the
+  // loading's I is shown beside "reference"; the compaction's other parameters are not.
+  reference.parameters = {{"compacted", "inertial_number: 9.9\nfriction: 0.6\n"}, {"triax", "inertial_number: 3.0e-4\n"}};
+  return {run("report", reference),
           run("report@seed=2", set(110, 22.3, 0.52, 0.70)),
           run("report@seed=3", set(90, 21.6, 0.50, 0.74)),
           run("report@inertial_number=1e-2", set(10, 25.0, 0.60, 0.90)),
@@ -99,8 +103,8 @@ TEST(TradeOff, TheManifestCanNameTheFinestSetting) {
   report::TradeOptions options;
   options.finest = {"inertial_number=reference"};
   const std::string md = markdown_of(report::tradeoff_study(study_runs(), options, "test"));
-  EXPECT_TRUE(contains(md, "every setting against reference")) << md;
-  EXPECT_TRUE(contains(md, "| reference (finest) |")) << md;
+  EXPECT_TRUE(contains(md, "every setting against reference (inertial_number=3.0e-4)")) << md;
+  EXPECT_TRUE(contains(md, "| reference (inertial_number=3.0e-4) (finest) |")) << md;
   options.finest = {"inertial_number=5e-4"};
   EXPECT_THROW((void)report::tradeoff_study(study_runs(), options, "test"), Error);
 }

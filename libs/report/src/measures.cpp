@@ -38,7 +38,13 @@ std::string measures_yaml(const MeasureSet& set) {
       << k_version << YAML::Key << "shape" << YAML::Value << set.shape << YAML::Key << "inputs" << YAML::Value
       << YAML::BeginMap;
   for (const auto& [role, sha] : set.inputs) out << YAML::Key << role << YAML::Value << sha;
-  out << YAML::EndMap << YAML::Key << "measures" << YAML::Value << YAML::BeginSeq;
+  out << YAML::EndMap;
+  if (!set.parameters.empty()) {
+    out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
+    for (const auto& [role, text] : set.parameters) out << YAML::Key << role << YAML::Value << YAML::Literal << text;
+    out << YAML::EndMap;
+  }
+  out << YAML::Key << "measures" << YAML::Value << YAML::BeginSeq;
   for (const auto& m : set.measures) {
     out << YAML::BeginMap << YAML::Key << "key" << YAML::Value << m.key << YAML::Key << "value" << YAML::Value;
     if (std::isnan(m.value)) out << ".nan";
@@ -51,12 +57,35 @@ std::string measures_yaml(const MeasureSet& set) {
   return std::string(out.c_str()) + "\n";
 }
 
+std::string MeasureSet::parameter(const std::string& key) const {
+  // The loading's parameters first: a setting of gt-triax is also a parameter of gt-compact.
+  std::vector<std::pair<std::string, std::string>> ordered;
+  for (const auto& entry : parameters)
+    if (entry.first == "triax") ordered.push_back(entry);
+  for (const auto& entry : parameters)
+    if (entry.first != "triax") ordered.push_back(entry);
+  for (const auto& [role, text] : ordered) {
+    try {
+      const YAML::Node node = YAML::Load(text);
+      if (node.IsMap() && node[key]) {
+        if (node[key].IsScalar()) return node[key].Scalar();
+        YAML::Emitter out;
+        out << YAML::Flow << node[key];
+        return out.c_str();
+      }
+    } catch (const YAML::Exception&) {
+      continue;  // not YAML: nothing to find in it
+    }
+  }
+  return "";
+}
+
 MeasureSet read_measures(const std::filesystem::path& path) {
   const std::string file = path.string();
   const YAML::Node root = load_yaml_file(file);
   auto fail = [&](const YAML::Node& node, const std::string& what) { throw bad_input(yaml_where(file, node) + ": " + what); };
   if (!root.IsMap()) fail(root, "expected a mapping (a measures.yaml written by gt-report)");
-  static const std::set<std::string> top = {"schema", "version", "shape", "inputs", "measures"};
+  static const std::set<std::string> top = {"schema", "version", "shape", "inputs", "parameters", "measures"};
   for (const auto& item : root)
     if (top.count(item.first.Scalar()) == 0) fail(item.first, "unknown key '" + item.first.Scalar() + "'");
   for (const char* key : {"schema", "version", "measures"})
@@ -77,6 +106,13 @@ MeasureSet read_measures(const std::filesystem::path& path) {
     for (const auto& item : root["inputs"]) {
       if (!item.second.IsScalar()) fail(item.second, "key 'inputs." + item.first.Scalar() + "': expected a string");
       set.inputs.emplace_back(item.first.Scalar(), item.second.Scalar());
+    }
+  }
+  if (root["parameters"]) {
+    if (!root["parameters"].IsMap()) fail(root["parameters"], "key 'parameters': expected a mapping role -> YAML text");
+    for (const auto& item : root["parameters"]) {
+      if (!item.second.IsScalar()) fail(item.second, "key 'parameters." + item.first.Scalar() + "': expected a string");
+      set.parameters.emplace_back(item.first.Scalar(), item.second.Scalar());
     }
   }
   const YAML::Node list = root["measures"];

@@ -171,7 +171,10 @@ class Builder {
     out.figures = std::move(figures_);
     cost_measures();
     out.measures.shape = shape_kind();
-    for (const auto& role : order_) out.measures.inputs.emplace_back(role, inputs_.at(role).sha256);
+    for (const auto& role : order_) {
+      out.measures.inputs.emplace_back(role, inputs_.at(role).sha256);
+      if (inputs_.at(role).has_provenance) out.measures.parameters.emplace_back(role, inputs_.at(role).provenance.parameters);
+    }
     out.measures.measures = std::move(measures_);
     return out;
   }

@@ -201,7 +201,17 @@ TradeStudy tradeoff_study(const std::vector<TradeRun>& runs, const TradeOptions&
         }
       if (!found) throw bad_input("key 'finest': '" + entry + "' names no run of axis " + axis);
     }
-    auto name = [&](std::size_t m) { return m == ref ? std::string("reference") : joined(runs[m].settings, true); };
+    // The reference's own values of the axis's keys, from its stages' parameters where a
+    // report input ran them (a gt-pack key, such as count, is not among them).
+    std::string reference_name = "reference";
+    {
+      std::string values;
+      for (const auto& [key, value] : runs[axes[axis].front()].settings)
+        if (const std::string v = runs[ref].measures.parameter(key); !v.empty())
+          values += (values.empty() ? "" : ",") + key + "=" + v;
+      if (!values.empty()) reference_name += " (" + values + ")";
+    }
+    auto name = [&](std::size_t m) { return m == ref ? reference_name : joined(runs[m].settings, true); };
     Table t{axis + ": every setting against " + name(finest), {"measure", "unit"}, {}, {false, false}, ""};
     for (const auto m : members) t.header.push_back(name(m) + (m == finest ? " (finest)" : ""));
     t.header.push_back("seed scatter");

@@ -24,7 +24,13 @@ struct MeasureSet {
   std::string source;  ///< the file read (set by read_measures), or the report folder
   std::string shape;   ///< "spheres", "clusters" or "" (unknown)
   std::vector<std::pair<std::string, std::string>> inputs;  ///< role -> SHA-256 of the report's inputs
+  /// role -> the parameters its stage ran with (canonical YAML from its /provenance)
+  std::vector<std::pair<std::string, std::string>> parameters;
   std::vector<Measure> measures;
+
+  /// The value text of parameter `key`: the triax stage's, else the first other role's that
+  /// has it ("" none).
+  [[nodiscard]] std::string parameter(const std::string& key) const;
 };
 
 /// measures.yaml text (schema graintrace.measures, version 1).
