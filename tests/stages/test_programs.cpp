@@ -201,8 +201,24 @@ void expect_resume_bit_for_bit(const std::string& program, const std::vector<std
   }
   ASSERT_TRUE(fs::exists(checkpoint));
   EXPECT_FALSE(fs::exists(work_dir() / "b.h5")) << "a killed run must not leave a finished-looking output";
+  // The stage's cost so far travels in the checkpoint, and the output's is the total.
+  double prior_wall = 0, prior_cpu = 0;
+  {
+    const io::File file = io::File::open_read(checkpoint);
+    const io::Group cost = file.root().open_group("provenance/run");
+    prior_wall = cost.real_attribute("wall_seconds");
+    prior_cpu = cost.real_attribute("cpu_seconds");
+  }
+  EXPECT_GT(prior_wall, 0.0) << "the checkpoint does not carry the stage's wall time so far";
+  EXPECT_GT(prior_cpu, 0.0) << "the checkpoint does not carry the stage's CPU time so far";
   const Result resumed = run(program + joined + " -o b.h5 --set " + minutes);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  {
+    const io::File file = io::File::open_read(work_dir() / "b.h5");
+    const io::Group cost = file.root().open_group("provenance/run");
+    EXPECT_GE(cost.real_attribute("wall_seconds"), prior_wall) << "the resumed run's cost leaves out the first run's";
+    EXPECT_GE(cost.real_attribute("cpu_seconds"), prior_cpu);
+  }
   EXPECT_FALSE(fs::exists(checkpoint)) << "the checkpoint is removed once the output is complete";
   const std::string diff = "h5diff --exclude-path /provenance " + (work_dir() / "a.h5").string() + " " +
                            (work_dir() / "b.h5").string() + " > /dev/null";
