@@ -357,6 +357,23 @@ TEST(Run, VariantsBranchOnlyTheStagesTheyReachAndStarInputsReadEveryBranch) {
   EXPECT_EQ(chain.ran(), (Names{"b[b.value=40]", "c[b.value=40]", "d"}));
 }
 
+TEST(Run, EachBranchIsFinishedBeforeTheNextStarts) {
+  Chain chain;
+  chain.box.write("manifest.yaml",
+                  "pipeline: d\nrun_dir: run\nstages:\n"
+                  "  a:\n    program: gt-fake-stage\n    inputs: [file:seed.txt]\n    outputs: [a.txt]\n"
+                  "  b:\n    program: gt-fake-stage\n    inputs: [a]\n    outputs: [b.txt]\n    sweep: {value: [1, 2]}\n"
+                  "  c:\n    program: gt-fake-stage\n    inputs: [b]\n    outputs: [c.txt]\n");
+  const auto result = chain.gt({"-j", "1"});
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::vector<std::string> order;
+  std::istringstream lines(result.output);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("run ", 0) == 0) order.push_back(line.substr(4, line.find(" (") - 4));
+  EXPECT_EQ(order, (std::vector<std::string>{"a", "b[value=1]", "c[value=1]", "b[value=2]", "c[value=2]"}))
+      << result.output;
+}
+
 TEST(Run, OnlyUntilAndForceSelectStages) {
   Chain chain;
   ASSERT_EQ(chain.ran().size(), 4u);

@@ -106,6 +106,7 @@ class Runner {
   HashCache cache_;
   std::vector<bool> selected_;
   std::vector<State> state_;
+  std::vector<std::size_t> depth_;            ///< per stage, its manifest stage's place in the plan (scheduling)
   std::vector<Sources> sources_;              ///< per stage, taken when it became ready
   std::vector<std::vector<std::string>> why_; ///< per stage, why it runs
   std::vector<int> exit_codes_;               ///< per stage, once finished
@@ -200,6 +201,9 @@ void Runner::finish(std::size_t k, int exit_code) {
 int Runner::run() {
   const std::size_t count = plan_.stages.size();
   state_.assign(count, State::waiting);
+  depth_.assign(count, 0);
+  for (std::size_t k = 1; k < count; ++k)
+    depth_[k] = depth_[k - 1] + (plan_.stages[k].stage != plan_.stages[k - 1].stage ? 1 : 0);
   sources_.resize(count);
   why_.resize(count);
   exit_codes_.assign(count, 0);
@@ -228,8 +232,15 @@ int Runner::run() {
           state_[k] = State::ready;
         }
       }
-      for (std::size_t k = 0; k < count && failed_.empty(); ++k)
-        if (state_[k] == State::ready && running_.size() < static_cast<std::size_t>(options_.jobs)) start(k);
+      // Downstream stages first (the latest manifest stage, then plan order), so each branch
+      // of a sweep or study is finished, and its results are there, before more branches start.
+      while (failed_.empty() && running_.size() < static_cast<std::size_t>(options_.jobs)) {
+        std::optional<std::size_t> next;
+        for (std::size_t k = 0; k < count; ++k)
+          if (state_[k] == State::ready && (!next || depth_[k] > depth_[*next])) next = k;
+        if (!next) break;
+        start(*next);
+      }
     }
     if (running_.empty()) break;
     if (const int sig = signals.wait(100); (sig == SIGINT || sig == SIGTERM) && signal_ == 0) {
