@@ -6,9 +6,10 @@
 # Scene: 1600 spheres of the paper's grading (a quarter of the paper's 6400: the cell is 1.6x
 # smaller in each direction, still 25 diameters of D50 wide), compacted to the paper's void
 # ratio 0.576 by the same friction search, settled under jager with Kuhn's damping, loaded at
-# constant p = 100 kPa to -eps11 = 5 %. At e 0.576 the paper scene's friction angle peaks late
-# (15 % in bench/results/2026-12-16-paper-spheres-46pct.md), so within 5 % "peak phi" is the
-# largest phi of the pre-peak hardening; 5 % keeps a branch at the paper's I near 7 CPU minutes.
+# constant p = 100 kPa to -eps11 = 5 %, which keeps a branch at the paper's I near 6 CPU
+# minutes. The 6400-sphere paper scene peaks late (11-15 %, bench/results/2026-12-16-paper-
+# spheres-46pct.md); this 1600-sphere one peaked within 5 % (3.4 %, bench/results/2026-12-16-
+# tradeoff-partial.md), and where a branch does not, "peak phi" is the largest phi up to 5 %.
 # Snapshots, chi and the chain reference are placed inside 5 % (0.03 stands for the paper's 6 %).
 #
 # Cost: every branch records its CPU and wall seconds (cost.* in measures.yaml); the whole
