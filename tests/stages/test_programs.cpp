@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <fstream>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -162,6 +163,14 @@ namespace {
 // Every dataset and attribute must be equal (h5diff's exact comparison), /provenance aside.
 // SIGKILL once a checkpoint exists (checkpoints every 0.12 s); or SIGTERM 0.3 s into the run
 // with no periodic checkpoint due (every 60 min): the stage writes one and exits 143.
+/// Whether process `pid` has a handler for `sig` (the SigCgt mask of /proc/PID/status).
+bool catches(pid_t pid, int sig) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1)) & 1U;
+  return false;
+}
+
 void expect_resume_bit_for_bit(const std::string& program, const std::vector<std::string>& args, int sig = SIGKILL) {
   const std::string minutes = sig == SIGKILL ? "checkpoint_minutes=0.002" : "checkpoint_minutes=60";
   std::string joined;
@@ -186,10 +195,14 @@ void expect_resume_bit_for_bit(const std::string& program, const std::vector<std
     execv(path.c_str(), argv.data());
     _exit(127);
   }
-  if (sig == SIGKILL)
+  if (sig == SIGKILL) {
     for (int k = 0; k < 3000 && !fs::exists(checkpoint); ++k) usleep(5000);
-  else
-    usleep(300000);
+  } else {
+    // Signal only once the stage catches it (its handler is installed after the input is
+    // read; on a loaded machine that can take longer than any fixed wait), then let it run.
+    for (int k = 0; k < 3000 && !catches(child, sig); ++k) usleep(5000);
+    usleep(100000);
+  }
   kill(child, sig);
   int status = 0;
   waitpid(child, &status, 0);

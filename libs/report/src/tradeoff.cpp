@@ -261,13 +261,15 @@ TradeStudy tradeoff_study(const std::vector<TradeRun>& runs, const TradeOptions&
 
     // The recommendation: the cheapest setting cheaper than the finest with every measure
     // within the scatter; else what the cheapest costs in accuracy.
-    const double peak_ref = value_of(runs[finest].measures, "fig3.peak_friction_angle");
+    const std::string peak_key = "fig3.peak_friction_angle";
+    const double peak_ref = value_of(runs[finest].measures, peak_key);
+    const double peak_noise = noise[static_cast<std::size_t>(
+        std::find_if(qs.begin(), qs.end(), [&](const Quantity& q) { return q.key == peak_key; }) - qs.begin())];
     auto peak_text = [&](std::size_t m) {
-      const double d = value_of(runs[m].measures, "fig3.peak_friction_angle") - peak_ref;
+      const double d = value_of(runs[m].measures, peak_key) - peak_ref;
       if (!std::isfinite(d)) return std::string("peak φ not available");
-      const std::size_t i = 2;  // fig3.peak_friction_angle in quantities()
       return "moves peak φ by " + std::string(d >= 0 ? "+" : "") + format_number(d, 3) + "°" +
-             (std::isfinite(noise[i]) ? (std::abs(d) <= noise[i] ? " (within scatter)" : " (outside scatter)") : "");
+             (std::isfinite(peak_noise) ? (std::abs(d) <= peak_noise ? " (within scatter)" : " (outside scatter)") : "");
     };
     std::optional<std::size_t> pick;
     std::optional<std::size_t> cheapest;
