@@ -2,6 +2,7 @@
 // the force loop templated on the contact model and on whether events are recorded, the
 // deterministic gather, energy bookkeeping and blow-up detection. The neighbour search lives
 // in neighbour.cpp.
+#include <graintrace/contact/frictionless.hpp>
 #include <graintrace/contact/registry.hpp>
 #include <graintrace/core/error.hpp>
 #include <graintrace/dem/diagnostics.hpp>
@@ -196,11 +197,25 @@ void Simulation::set_time_step(double dt, bool force) {
 Mat3 Simulation::contact_stress() const { return contact_sum_ / sys_.cell.volume(); }
 Mat3 Simulation::kinetic_stress() const { return kinetic_sum_ / sys_.cell.volume(); }
 
+template <class F>
+void Simulation::dispatch_kernel(F&& f) {
+  const bool frictionless = options_.lean && sys_.law.value("friction") == 0.0;
+  if (frictionless && !frictionless_) std::fill(sys_.contacts.history.begin(), sys_.contacts.history.end(), 0.0);
+  frictionless_ = frictionless;
+  contact::dispatch_model(model_index_, [&]<class Model>(Model) {
+    if (frictionless) {
+      f(contact::Frictionless<Model>{});
+    } else {
+      f(Model{});
+    }
+  });
+}
+
 void Simulation::ensure_started() {
   if (started_) return;
   build_neighbours();
   const bool events = observer_ != nullptr;
-  contact::dispatch_model(model_index_, [&]<class Model>(Model) {
+  dispatch_kernel([&]<class Model>(Model) {
     if (events) {
       compute_forces<Model, true>(0.0);
     } else {
@@ -233,7 +248,7 @@ void Simulation::rebuild() {
 void Simulation::step(std::int64_t count) {
   ensure_started();
   const bool events = observer_ != nullptr;
-  contact::dispatch_model(model_index_, [&]<class Model>(Model) {
+  dispatch_kernel([&]<class Model>(Model) {
     if (events) {
       run<Model, true>(count);
     } else {
@@ -294,7 +309,8 @@ void Simulation::kick_drift(double dt) {
   sys_.cell.advance(dt);
   const Mat3 deformation = sys_.cell.lattice() * build_inverse_lattice_;
   const double alpha = options_.local_damping;
-  const bool body_damping = body_damping_ratio_ > 0.0;
+  const bool local = alpha > 0.0 || !options_.lean;
+  const bool body_damping = body_damping_ratio_ > 0.0 || !options_.lean;
   const double* rate = body_damping_rate_.data();
   const std::size_t chunks = (n + detail::k_body_chunk - 1) / detail::k_body_chunk;
   body_chunks_.resize(chunks);
@@ -322,7 +338,7 @@ void Simulation::kick_drift(double dt) {
     for (std::size_t b = c * detail::k_body_chunk; b < end; ++b) {
       Vec3 fb = f[b];
       Vec3 tb = t[b];
-      if (alpha > 0.0) {
+      if (local) {
         acc.local_work += detail::local_damping(fb, v[b], alpha, half);
         acc.local_work += detail::local_damping(tb, w[b], alpha, half);
       }
@@ -414,11 +430,14 @@ void Simulation::force_loop(double increment_dt) {
   using T = typename LaneType<W>::type;
   using History = typename Model::template History<T>;
   constexpr std::size_t k_width = contact::history_width(Model::history_fields);
-  static_assert(sizeof(History) == k_width * sizeof(T), "History<T> must be its fields, in numbers of type T");
+  static_assert(k_width == 0 || sizeof(History) == k_width * sizeof(T),
+                "History<T> must be its fields, in numbers of type T");
   constexpr int k_groups = k_partials / W;  // vector partial sums: lane q of sums[g] is partial g W + q
 
   const typename Model::Constants constants = Model::prepare(sys_.law);
   const contact::ViscousDamping::Constants damping = contact::ViscousDamping::prepare(sys_.law);
+  const bool viscous = damping.active() || !options_.lean;
+  const bool strong_events = options_.strong_events;
   ContactStore& s = sys_.contacts;
   const Particles& p = sys_.particles;
   const std::size_t np = s.size();
@@ -571,18 +590,21 @@ void Simulation::force_loop(double increment_dt) {
       }
       const contact::PairKinematics<T> kin = contact::make_pair_kinematics(in, increment_dt);
       // One lane works on the stored record in place; W lanes on a transposed copy.
+      // (A model without history, the frictionless form, gets a record it never reads.)
       History lanes_record;
       History* record = &lanes_record;
       double* rows[W];
-      for (int q = 0; q < W; ++q) rows[q] = history + pr[q] * k_width;
-      if constexpr (W == 1) {
-        record = reinterpret_cast<History*>(rows[0]);
-      } else {
-        simd::gather_records(reinterpret_cast<T*>(record), rows, k_width);
+      if constexpr (k_width > 0) {
+        for (int q = 0; q < W; ++q) rows[q] = history + pr[q] * k_width;
+        if constexpr (W == 1) {
+          record = reinterpret_cast<History*>(rows[0]);
+        } else {
+          simd::gather_records(reinterpret_cast<T*>(record), rows, k_width);
+        }
       }
       contact::ModelOutput<T> out = Model::evaluate(constants, kin, *record);
-      const T damping_work = contact::ViscousDamping::apply(damping, kin, out);
-      if constexpr (W > 1) simd::scatter_records(reinterpret_cast<const T*>(record), rows, k_width, lanes);
+      const T damping_work = viscous ? contact::ViscousDamping::apply(damping, kin, out) : simd::splat<T>(0.0);
+      if constexpr (W > 1 && k_width > 0) simd::scatter_records(reinterpret_cast<const T*>(record), rows, k_width, lanes);
 
       const simd::V3<T> n_cross_f = simd::cross(kin.normal, out.force);
       const simd::V3<T> tf = simd::scale(-(in.radius_first - 0.5 * kin.overlap), n_cross_f);
@@ -622,7 +644,7 @@ void Simulation::force_loop(double increment_dt) {
         const bool sliding = simd::lane(out.sliding, q);
         std::uint8_t new_flags = k_touching | (sliding ? k_sliding : 0);
         if constexpr (Events) {
-          const bool strong = fn > strong_threshold;
+          const bool strong = strong_events && fn > strong_threshold;
           if (strong) new_flags |= k_strong;
           if (!(flags[a] & k_touching)) {
             tag(a, {ContactEventKind::created, event_step, event_time, ids[first[a]], ids[second[a]], fn, normal[a]});
@@ -710,7 +732,8 @@ void Simulation::gather_kick(double half_dt) {
   const Vec3* torque_first = s.torque_first.data();
   const Vec3* torque_second = s.torque_second.data();
   const double* kn = s.normal_stiffness.data();
-  const bool body_damping = body_damping_ratio_ > 0.0;
+  const bool local = alpha > 0.0 || !options_.lean;
+  const bool body_damping = body_damping_ratio_ > 0.0 || !options_.lean;
   body_damping_rate_.resize(n, 0.0);
   double* rate = body_damping_rate_.data();
   const double two_beta = 2.0 * body_damping_ratio_;
@@ -754,7 +777,7 @@ void Simulation::gather_kick(double half_dt) {
       Vec3 wb = w[b];
       if (body_damping) rate[b] = two_beta * std::sqrt(stiffness * im[b]);  // c_b / m_b, 1/s
       if (half_dt > 0.0) {
-        if (alpha > 0.0) {
+        if (local) {
           local_work += detail::local_damping(fb, vb, alpha, half_dt);
           local_work += detail::local_damping(tb, wb, alpha, half_dt);
         }
@@ -809,7 +832,8 @@ void Simulation::kick_drift_clusters(double dt) {
   sys_.cell.advance(dt);
   const Mat3 deformation = sys_.cell.lattice() * build_inverse_lattice_;
   const double alpha = options_.local_damping;
-  const bool body_damping = body_damping_ratio_ > 0.0;
+  const bool local = alpha > 0.0 || !options_.lean;
+  const bool body_damping = body_damping_ratio_ > 0.0 || !options_.lean;
   body_damping_rate_.resize(n, 0.0);
   const double* rate = body_damping_rate_.data();
   const std::size_t chunks = (n + detail::k_body_chunk - 1) / detail::k_body_chunk;
@@ -827,7 +851,7 @@ void Simulation::kick_drift_clusters(double dt) {
     for (std::size_t b = c * detail::k_body_chunk; b < end; ++b) {
       Vec3 fb = p.force[b];
       Vec3 tb = p.torque[b];
-      if (alpha > 0.0) {
+      if (local) {
         acc.local_work += detail::local_damping(fb, p.velocity[b], alpha, half);
         acc.local_work += detail::local_damping(tb, p.angular_velocity[b], alpha, half);
       }
@@ -887,7 +911,8 @@ void Simulation::gather_kick_clusters(double half_dt) {
   const Vec3* torque_first = s.torque_first.data();
   const Vec3* torque_second = s.torque_second.data();
   const double* kn = s.normal_stiffness.data();
-  const bool body_damping = body_damping_ratio_ > 0.0;
+  const bool local = alpha > 0.0 || !options_.lean;
+  const bool body_damping = body_damping_ratio_ > 0.0 || !options_.lean;
   body_damping_rate_.resize(n, 0.0);
   double* rate = body_damping_rate_.data();
   const double two_beta = 2.0 * body_damping_ratio_;
@@ -933,7 +958,7 @@ void Simulation::gather_kick_clusters(double half_dt) {
       if (body_damping) rate[b] = two_beta * std::sqrt(stiffness * inverse_mass_[b]);
       const Vec3& moments = principal_moments_[b];
       if (half_dt > 0.0) {
-        if (alpha > 0.0) {
+        if (local) {
           local_work += detail::local_damping(fb, vb, alpha, half_dt);
           local_work += detail::local_damping(tb, wb, alpha, half_dt);
         }

@@ -40,25 +40,26 @@ struct ViscousDamping {
             law.value("damping_only_sticking") != 0.0};
   }
 
-  /// Adds the viscous force to out.force; returns the work it dissipates in this step, J.
+  /// Adds the viscous force to out.force; returns the work it dissipates in this step, J. Both
+  /// terms are evaluated, a ratio of 0 giving the model's force unchanged; the kernel's lean
+  /// path does not call this when neither is active.
   template <class T>
   [[nodiscard]] static T apply(const Constants& c, const PairKinematics<T>& k, ModelOutput<T>& out) {
     using namespace simd;
     T work = splat<T>(0.0);
-    if (!c.active()) return work;
     const V3<T>& n = k.normal;
     const T vn = dot(k.relative_velocity, n);
     const V3<T> vt = axpy(k.relative_velocity, -vn, n);
     const auto on = c.only_sticking ? !out.sliding : (out.sliding == out.sliding);
     T fn_total = out.normal_force;
-    if (c.normal_ratio > 0.0) {
+    {
       const T cn = 2.0 * c.normal_ratio * sqrt(k.effective_mass * out.normal_stiffness);
       const T damped = out.normal_force - cn * vn;
       fn_total = select(on, select(damped > 0.0, damped, splat<T>(0.0)), out.normal_force);  // never tensile
       work = -(fn_total - out.normal_force) * vn * k.time_step;
     }
     V3<T> ft_total = out.tangential_force;
-    if (c.tangential_ratio > 0.0) {
+    {
       const T ct = select(land(on, !out.sliding), 2.0 * c.tangential_ratio * sqrt(k.effective_mass * out.tangential_stiffness),
                           splat<T>(0.0));
       ft_total = axpy(ft_total, -ct, vt);

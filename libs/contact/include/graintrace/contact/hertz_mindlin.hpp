@@ -84,15 +84,24 @@ struct HertzMindlinModel {
     return 4.0 / 3.0 * c.effective_young * a * overlap;
   }
 
+  /// Hertz normal force and stiffness and Mindlin's no-slip k_t, with a = sqrt(R* delta) the
+  /// contact radius (Johnson 1985, eqs. 4.22-4.23; Mindlin 1949).
+  template <class T>
+  [[nodiscard]] static NormalLaw<T> normal(const Constants& c, const PairKinematics<T>& k) {
+    using namespace simd;
+    const T a = sqrt(k.effective_radius * k.overlap);
+    return {4.0 / 3.0 * c.effective_young * a * k.overlap, 2.0 * c.effective_young * a, 8.0 * c.effective_shear * a};
+  }
+
   /// Forces of touching pairs (k.overlap > 0); updates `history`.
   template <class T>
   [[nodiscard]] static ModelOutput<T> evaluate(const Constants& c, const PairKinematics<T>& k, History<T>& history) {
     using namespace simd;
     const V3<T> carried = detail::carry_stored_force(k, history.tangential_force);
-    const T a = sqrt(k.effective_radius * k.overlap);  // contact radius, m
-    const T fn = 4.0 / 3.0 * c.effective_young * a * k.overlap;
-    const T kn = 2.0 * c.effective_young * a;          // d f_n / d delta, N/m
-    const T kt = 8.0 * c.effective_shear * a;          // Mindlin no-slip stiffness, N/m
+    const NormalLaw<T> law = normal(c, k);
+    const T fn = law.force;
+    const T kn = law.stiffness;
+    const T kt = law.tangential_stiffness;
     const T inverse_kt = 1.0 / kt;
     // s = a_new / a_old (1 on first touch); computed for every lane: about half the contacts
     // unload in any step, so a branch would be mispredicted more often than the root costs.

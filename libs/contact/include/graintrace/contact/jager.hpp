@@ -293,6 +293,15 @@ struct JagerModel {
     return t;
   }
 
+  /// Hertz normal force and stiffness and Mindlin's no-slip k_t, with the contact radius
+  /// a = sqrt(R*) sqrt(delta) (the roots the tangential integrals use).
+  template <class T>
+  [[nodiscard]] static NormalLaw<T> normal(const Constants& c, const PairKinematics<T>& k) {
+    using namespace simd;
+    const T a = sqrt(k.effective_radius) * sqrt(k.overlap);
+    return {4.0 / 3.0 * c.effective_young * a * k.overlap, 2.0 * c.effective_young * a, 8.0 * c.effective_shear * a};
+  }
+
   /// Forces of a touching pair (k.overlap > 0); updates `history`.
   [[nodiscard]] static ModelOutput<double> evaluate(const Constants& c, const PairKinematics<double>& k,
                                                     History<double>& h) {
@@ -307,8 +316,11 @@ struct JagerModel {
     double energy_old;
     double t_old[2] = {0.0, 0.0};
     V3<double> e1;
-    if (delta_old <= 0.0) {  // first touch: an empty history
-      delta_old = 0.0;
+    if (delta_old <= 0.0 || h.legs == 0.0) {
+      // First touch, or a zeroed record (a contact the frictionless path carried without
+      // history): no spring is stressed. A touching contact keeps its overlap, so step 1
+      // below pushes the unstressed profile Phi = 0 over [0, delta_old].
+      delta_old = std::max(delta_old, 0.0);
       s_old[0] = s_old[1] = 0.0;
       energy_old = 0.0;
       const double ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);
@@ -406,10 +418,10 @@ struct JagerModel {
     out.friction_work = work_in - (energy - energy_old);
     out.rescale_work = 0.0;
 
-    const double a = sqrt_r * root_delta;
-    out.normal_force = 4.0 / 3.0 * c.effective_young * a * delta;
-    out.normal_stiffness = 2.0 * c.effective_young * a;
-    out.tangential_stiffness = 8.0 * c.effective_shear * a;
+    const NormalLaw<double> law = normal(c, k);
+    out.normal_force = law.force;
+    out.normal_stiffness = law.stiffness;
+    out.tangential_stiffness = law.tangential_stiffness;
     out.tangential_force = add(scale(tx, e1), scale(ty, e2));
     out.force = axpy(out.tangential_force, out.normal_force, n);
 

@@ -41,6 +41,15 @@ struct ModelOutput {
   simd::Mask<T> sliding;     ///< at the Coulomb limit
 };
 
+/// A model's normal law at the current overlap: what its evaluate and the frictionless
+/// adapter (frictionless.hpp) both take from the model's `normal`.
+template <class T>
+struct NormalLaw {
+  T force;                 ///< f_n, N
+  T stiffness;             ///< d f_n / d delta, N/m
+  T tangential_stiffness;  ///< no-slip k_t, N/m (the viscous damping's tangential scale)
+};
+
 /// The per-lane inputs the kernel gathers for a pair: centre kinematics, radii and the
 /// kernel's previous normal and overlap.
 template <class T>

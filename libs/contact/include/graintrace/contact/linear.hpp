@@ -34,6 +34,13 @@ struct LinearModel {
     return {law.value("linear_normal_stiffness"), law.value("linear_tangential_stiffness"), law.value("friction")};
   }
 
+  /// k_n delta, k_n and k_t.
+  template <class T>
+  [[nodiscard]] static NormalLaw<T> normal(const Constants& c, const PairKinematics<T>& k) {
+    using namespace simd;
+    return {c.normal_stiffness * k.overlap, splat<T>(c.normal_stiffness), splat<T>(c.tangential_stiffness)};
+  }
+
   /// Forces of touching pairs (k.overlap > 0); updates `history`.
   template <class T>
   [[nodiscard]] static ModelOutput<T> evaluate(const Constants& c, const PairKinematics<T>& k, History<T>& history) {
@@ -41,8 +48,8 @@ struct LinearModel {
     const V3<T> carried = detail::carry_stored_force(k, history.tangential_force);
     ModelOutput<T> out;
     out.rescale_work = splat<T>(0.0);
-    const T fn = c.normal_stiffness * k.overlap;
-    detail::coulomb_step(k, carried, fn, splat<T>(c.normal_stiffness), splat<T>(c.tangential_stiffness),
+    const NormalLaw<T> law = normal(c, k);
+    detail::coulomb_step(k, carried, law.force, law.stiffness, law.tangential_stiffness,
                          splat<T>(1.0 / c.tangential_stiffness), c.friction, history.tangential_force, out);
     return out;
   }

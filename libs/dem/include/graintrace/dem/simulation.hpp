@@ -35,6 +35,14 @@ struct SimulationOptions {
   int check_interval = 100;           ///< steps between NaN / runaway scans
   double strong_force_ratio = 1.0;    ///< events: strong when f_n > ratio x the mean normal force, 1
   bool vector_kernel = true;          ///< several contacts per SIMD step where the model allows it (same bits)
+  /// Skip the work a scene does not need, with the same bits (tests/dem/test_lean.cpp): at
+  /// friction 0 the model's normal law alone and no tangential history (frictionless.hpp);
+  /// damping terms whose ratios are 0 are not evaluated. false: the full path, for the tests
+  /// that compare the two and for measuring what the lean path saves.
+  bool lean = true;
+  /// Events: report strong/weak crossings (false: creations and breaks only, as a journal that
+  /// records no crossings needs).
+  bool strong_events = true;
 };
 
 /// Wall-clock split of the kernel's work, s (printed at the end of long stages).
@@ -111,6 +119,10 @@ class Simulation {
  private:
   friend struct detail::CheckpointAccess;
 
+  /// f(Model{}) with the kernel's model type: the law's row, or its frictionless form when the
+  /// lean path applies (zeroing the contact histories when the scene turns frictionless).
+  template <class F>
+  void dispatch_kernel(F&& f);
   template <class Model, bool Events>
   void run(std::int64_t count);
   template <class Model, bool Events>
@@ -146,6 +158,7 @@ class Simulation {
   int width_ = 1;                     ///< contacts per force-loop step (number pack width)
   double body_damping_ratio_ = 0.0;   ///< beta_b of the contact law
   bool started_ = false;
+  bool frictionless_ = false;         ///< the last dispatch ran the frictionless form
   CellController* controller_ = nullptr;
   ContactObserver* observer_ = nullptr;
   KernelTiming timing_;
