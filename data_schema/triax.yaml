@@ -39,6 +39,12 @@ description: >
   the strong threshold the event's crossing was judged against: strong_force_ratio x the
   mean normal force of the evaluation before (the kernel's threshold for that step), so a
   kind-2 record has normal_force above it and a kind-3 crossing at or below it.
+  Attribute /records (absent in files written before it: everything) names, space-separated,
+  what gt-triax recorded beside the final state, /series and /quasi_static (its key `records`):
+  journal (/journal; absent without it), strong_crossings (kinds 2 and 3 of the journal; without
+  them /journal attribute strong_check_interval is 0 and the journal holds creations and
+  extinctions only), tracks (/tracks), snapshots (/snapshots holds none without it). The
+  stages that read one refuse a file without it, naming /records.
   /quasi_static: the paper's four quasi-static measures over the whole loading, computed from
   /series as gt-report does (libs/report loading.hpp: max I, max kinetic/elastic energy, max
   kinetic energy over the frictional work of a `strain_window` of axial strain, mean
@@ -66,10 +72,14 @@ dimensions:
   Q*: contacts in a snapshot
   S*: samples of a contact track
 groups:
+  /:
+    attributes:
+      records: {type: string, required: false}
   /series:
     attributes:
       interval: {type: int64}
   /journal:
+    required: false
     attributes:
       strong_check_interval: {type: int64}
   /snapshots:

@@ -79,6 +79,8 @@ struct CompactionSearch {
 int main(int argc, char** argv) {
   AppSpec spec;
   spec.name = "gt-compact";
+  // None of a loading stage's optional records (gt-triax's key 'records'): it reads only the state of its input.
+  spec.params.reads({});
   spec.summary = "Isotropic compaction to a target mean stress (or a fixed-cell run of a small scene)";
   spec.min_inputs = 1;
   spec.max_inputs = 1;

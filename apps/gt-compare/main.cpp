@@ -13,6 +13,8 @@ using namespace graintrace;
 int main(int argc, char** argv) {
   AppSpec spec;
   spec.name = "gt-compare";
+  // None of a loading stage's optional records (gt-triax's key 'records'): it reads reports.
+  spec.params.reads({});
   spec.summary = "Runs side by side: each report's measures.yaml, their mean and scatter, the paper's value "
                  "(-i report@seed=1/measures.yaml -i report@seed=2/measures.yaml ... -o compare/index.html)";
   spec.min_inputs = 1;

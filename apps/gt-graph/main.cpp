@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   const analysis_io::GraphStageOptions d;
   AppSpec spec;
   spec.name = "gt-graph";
+  // The optional records of a loading stage's output it reads (the snapshot pairs): gt-run asks gt-triax for them.
+  spec.params.reads({"snapshots"});
   spec.summary = "Chi by graph distance and force-chain persistence from triax snapshots (-i triax.h5 -o graph.h5)";
   spec.min_inputs = 1;
   spec.max_inputs = 1;

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   const analysis::JournalOptions d;
   AppSpec spec;
   spec.name = "gt-journal";
+  // The optional records of a loading stage's output it reads (the journal and its strong/weak crossings): gt-run asks gt-triax for them.
+  spec.params.reads({"journal", "strong_crossings"});
   spec.summary = "Contact longevities, rates and strong-contact persistence from a triax journal (-i triax.h5 -o journal.h5)";
   spec.min_inputs = 1;
   spec.max_inputs = 1;

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   const analysis::MotionStatisticsOptions d;
   AppSpec spec;
   spec.name = "gt-kinematics";
+  // The optional records of a loading stage's output it reads (the snapshot pairs and the contact tracks): gt-run asks gt-triax for them.
+  spec.params.reads({"snapshots", "tracks"});
   spec.summary = "Contact motions over snapshot pairs: Table 1 statistics and Fig. 7 (-i triax.h5 -o kinematics.h5)";
   spec.min_inputs = 1;
   spec.max_inputs = 1;

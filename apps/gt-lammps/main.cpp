@@ -233,6 +233,8 @@ std::string read_text(const fs::path& path) {
 int main(int argc, char** argv) {
   AppSpec spec;
   spec.name = "gt-lammps";
+  // None of a loading stage's optional records (gt-triax's key 'records'): it reads only the state of its input.
+  spec.params.reads({});
   spec.summary = "gt-triax's triaxial loading run by LAMMPS over MPI, converted into a graintrace.triax file";
   spec.min_inputs = 1;
   spec.max_inputs = 1;

@@ -14,6 +14,7 @@ using namespace graintrace;
 int main(int argc, char** argv) {
   AppSpec spec;
   spec.name = "gt-pack";
+  spec.params.reads({});
   spec.summary = "Generate a random packing of spheres or sphere clusters in a periodic cell, or import one (-i list.csv | -i file.data)";
   spec.min_inputs = 0;
   spec.max_inputs = 1;

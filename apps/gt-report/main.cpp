@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   const report::ReportOptions d;
   AppSpec spec;
   spec.name = "gt-report";
+  // None of a loading stage's optional records (gt-triax's key 'records'): it reads /series, /quasi_static and the state of the loading file.
+  spec.params.reads({});
   spec.summary = "Report (HTML + Markdown + figures) beside the paper's values "
                  "(-i triax.h5 [-i journal.h5] [-i kinematics.h5] [-i graph.h5] [-i compacted.h5] -o report/index.html)";
   spec.min_inputs = 1;

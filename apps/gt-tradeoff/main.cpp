@@ -15,6 +15,8 @@ using namespace graintrace;
 int main(int argc, char** argv) {
   AppSpec spec;
   spec.name = "gt-tradeoff";
+  // None of a loading stage's optional records (gt-triax's key 'records'): it reads reports.
+  spec.params.reads({});
   spec.summary = "The speed-accuracy trade of a study's branches: -i report/index.html -i "
                  "report@key=value/index.html ... (or their measures.yaml) -o tradeoff/index.html";
   spec.min_inputs = 2;

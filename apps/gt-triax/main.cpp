@@ -79,6 +79,8 @@ void log_quasi_static(const report::QuasiStatic& q, const Params& params, const 
 int main(int argc, char** argv) {
   AppSpec spec;
   spec.name = "gt-triax";
+  // None of a loading stage's optional records (gt-triax's key 'records'): it reads only the state of its input.
+  spec.params.reads({});
   spec.summary = "Triaxial compression at constant mean stress, with contact journal and snapshots";
   spec.min_inputs = 1;
   spec.max_inputs = 1;
@@ -98,7 +100,14 @@ int main(int argc, char** argv) {
       .real_list("track_window", {0.01, 0.011}, "1", "-eps11 [begin, end]: contacts created in it are tracked", Range::non_negative(1))
       .integer("track_count", 20, "", "contact tracks kept: the longest-lived of those created in the window (0: off)",
                Range::non_negative())
-      .integer("track_interval", 100, "", "steps between contact track samples", Range::closed(1, k_inf));
+      .integer("track_interval", 100, "", "steps between contact track samples", Range::closed(1, k_inf))
+      .string_list("records", {"journal", "strong_crossings", "tracks", "snapshots"},
+                   "what is recorded beside the final state, /series and /quasi_static: journal (every contact "
+                   "creation and extinction), strong_crossings (the journal's strong/weak crossings), tracks (contact "
+                   "tracks), snapshots (the snapshot pairs). gt-run asks for what the stages reading this output read; "
+                   "run by hand: all")
+      .choices({"journal", "strong_crossings", "tracks", "snapshots"})
+      .records();
   return run_app(argc, argv, spec, [](AppContext& context) {
     const auto start = std::chrono::steady_clock::now();
     const Params& params = context.params;
@@ -111,6 +120,16 @@ int main(int argc, char** argv) {
     // Single-key ranges are declared with the parameters (checked in --check and by the driver).
     std::vector<double> snapshot_strains = params.real_list("snapshot_strains");
     std::sort(snapshot_strains.begin(), snapshot_strains.end());
+    const std::vector<std::string>& records = params.string_list("records");
+    auto recorded = [&](const char* name) { return std::find(records.begin(), records.end(), name) != records.end(); };
+    std::string record_list;  // as the output's attribute /records: names, space-separated
+    for (const auto& r : records) record_list += (record_list.empty() ? "" : " ") + r;
+    const bool record_journal = recorded("journal");
+    const bool record_crossings = recorded("strong_crossings");
+    if (record_crossings && !record_journal)
+      throw bad_input(params.source() + ": key 'records': strong_crossings are rows of the journal; add journal or drop "
+                      "strong_crossings");
+    if (!recorded("snapshots")) snapshot_strains.clear();
 
     stages::Scene scene = stages::read_scene(context.inputs.front().string());
     if (scene.kind == "graintrace.packing")
@@ -120,7 +139,9 @@ int main(int argc, char** argv) {
     stages::apply_contact_law(params, scene.law, context.inputs.front().string(), system);
     stages::seed_contacts(system, scene.contacts, scene.law);
     const geom::Mat3 reference = system.cell.lattice();  // strains count from the start of this loading
-    dem::Simulation simulation(system, stages::simulation_options(params, context.threads));
+    dem::SimulationOptions simulation_options = stages::simulation_options(params, context.threads);
+    simulation_options.strong_events = record_crossings;
+    dem::Simulation simulation(system, simulation_options);
     simulation.refresh();
 
     const double d50 = dem::mass_median_diameter(system.particles);
@@ -146,16 +167,17 @@ int main(int argc, char** argv) {
 
     stages::Series series(series_interval);
     const auto strong_check = params.integer("strong_check_interval");
-    stages::Journal journal(system, reference, params.real("strong_force_ratio"), strong_check);
+    // Without strong_crossings the journal holds creations and extinctions only (interval 0).
+    stages::Journal journal(system, reference, params.real("strong_force_ratio"), record_crossings ? strong_check : 0);
     stages::Snapshots snapshots;
     const std::vector<double> track_window = params.real_list("track_window");
     if (track_window.size() != 2) throw bad_input("key 'track_window': expected [begin, end]");
-    if (!system.shapes.spheres_only() && params.integer("track_count") > 0)
+    const std::int64_t track_count = recorded("tracks") ? params.integer("track_count") : 0;
+    if (!system.shapes.spheres_only() && track_count > 0)
       throw bad_input(params.source() + ": key 'track_count': contact tracks follow sphere contacts only so far; "
-                      "set track_count: 0 for a scene of sphere clusters");
-    stages::Tracks tracks(system, {track_window[0], track_window[1]}, params.integer("track_count"),
-                          params.integer("track_interval"));
-    simulation.set_observer(&journal);
+                      "set track_count: 0 (or leave tracks out of key 'records') for a scene of sphere clusters");
+    stages::Tracks tracks(system, {track_window[0], track_window[1]}, track_count, params.integer("track_interval"));
+    if (record_journal) simulation.set_observer(&journal);
     const double expected_steps = final_strain / rate / simulation.time_step();
     if (mode == "triaxial")
       stages::check_step_budget(expected_steps,
@@ -185,7 +207,7 @@ int main(int argc, char** argv) {
     const std::int64_t first_step = system.step;
     if (const auto next = !context.resume ? std::nullopt : checkpoints.resume(simulation, [&](const io::Group& records) {
           series.read(records);
-          journal.read(records);
+          if (record_journal) journal.read(records);
           snapshots.read(records);
           tracks.read_checkpoint(records);
           read_servo_state(records, servo);
@@ -195,7 +217,7 @@ int main(int argc, char** argv) {
       const auto t0 = std::chrono::steady_clock::now();
       checkpoints.write(simulation, static_cast<std::int64_t>(next_due), [&](const io::Group& records) {
         series.write(records);
-        journal.write(records);
+        if (record_journal) journal.write(records);
         snapshots.write(records);
         tracks.write_checkpoint(records);
         write_servo_state(records, servo);
@@ -230,7 +252,7 @@ int main(int argc, char** argv) {
     while (mode == "triaxial" ? axial() < final_strain : system.step - first_step < fixed_steps) {
       simulation.step(1);
       const bool checked = (system.step - first_step) % strong_check == 0;
-      if (checked) journal.check();
+      if (checked && record_journal) journal.check();
       const bool series_row = (system.step - first_step) % series_interval == 0;
       if (series_row || (next_due < due.size() && axial() >= due[next_due].strain)) record(series_row);
       if (tracks.enabled() && (system.step - first_step) % tracks.interval() == 0) tracks.update(axial());
@@ -260,8 +282,9 @@ int main(int argc, char** argv) {
       const io::Group root = file.root();
       io::stamp(root, io::schema("graintrace.triax"), context.provenance.program, context.provenance.version);
       stages::write_state(root, system, reference, "triax");
+      root.set_attribute("records", record_list);
       series.write(root);
-      journal.write(root);
+      if (record_journal) journal.write(root);
       snapshots.write(root);
       tracks.write(root);
       quasi_static = report::write_quasi_static(root, params, servo.error_rms(), servo.state().error_max,
@@ -273,8 +296,9 @@ int main(int argc, char** argv) {
     checkpoints.remove();
     output_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto d = dem::compute_diagnostics(system);
-    spdlog::info("reached -eps11 {:.4f}: p {:.5g} Pa, q/p {:.4f}, void ratio {:.4f}; {} journal events, {} snapshots",
-                 axial(), d.pressure, d.deviator_stress / d.pressure, d.void_ratio, journal.size(), snapshots.size());
+    spdlog::info("reached -eps11 {:.4f}: p {:.5g} Pa, q/p {:.4f}, void ratio {:.4f}; {} journal events, {} snapshots (records: {})",
+                 axial(), d.pressure, d.deviator_stress / d.pressure, d.void_ratio, journal.size(), snapshots.size(),
+                 record_list.empty() ? std::string("none") : record_list);
     log_quasi_static(quasi_static, params, servo);
     stages::log_timing(simulation, system.particles.size(), system.step - resumed_step, wall + output_seconds,
                        output_seconds);

@@ -14,6 +14,8 @@ using namespace graintrace;
 int main(int argc, char** argv) {
   AppSpec spec;
   spec.name = "gt-xdmf";
+  // The optional records of a loading stage's output it reads (the snapshots; the final state always): gt-run asks gt-triax for them.
+  spec.params.reads({"snapshots"});
   spec.summary = "ParaView sidecar for a triax file's snapshots (-i triax.h5 -o triax.xdmf; writes triax.xdmf.h5 and triax_paraview.py too)";
   spec.min_inputs = 1;
   spec.max_inputs = 1;

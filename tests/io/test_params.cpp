@@ -95,3 +95,22 @@ TEST(Params, DescribeRoundTrip) {
   EXPECT_EQ(Params::resolve(rebuilt, YAML::Node(), "d").canonical_yaml(),
             Params::resolve(table(), YAML::Node(), "d").canonical_yaml());
 }
+
+// A program's optional records (a string list over fixed choices) and the records of its inputs
+// it reads travel through --describe-params to the driver; a value outside the choices is refused.
+TEST(Params, RecordsChoicesAndReadsSurviveTheDescription) {
+  ParamTable t = table();
+  t.string_list("records", {"journal", "tracks"}, "optional records").choices({"journal", "tracks", "snapshots"}).records();
+  t.reads({"snapshots"});
+  const auto rebuilt = ParamTable::from_describe_yaml(t.describe_yaml(), "described");
+  const ParamSpec* records = rebuilt.records_param();
+  ASSERT_NE(records, nullptr);
+  EXPECT_EQ(records->name, "records");
+  EXPECT_EQ(records->choices, (std::vector<std::string>{"journal", "tracks", "snapshots"}));
+  ASSERT_TRUE(rebuilt.reads().has_value());
+  EXPECT_EQ(*rebuilt.reads(), std::vector<std::string>{"snapshots"});
+  EXPECT_FALSE(ParamTable::from_describe_yaml(table().describe_yaml(), "d").reads().has_value());
+  EXPECT_EQ(message_of([&] { (void)Params::resolve(rebuilt, YAML::Load("records: [journal, jornal]"), "p.yaml"); }),
+            "p.yaml:1:10: key 'records': 'jornal' is not one of journal, tracks, snapshots");
+  EXPECT_EQ(Params::resolve(rebuilt, YAML::Load("records: []"), "p.yaml").string_list("records").size(), 0u);
+}

@@ -65,6 +65,40 @@ TEST(MakeStages, TinySceneUnderMakeEqualsGtRun) {
   }
 }
 
+// gt-triax's optional records (key `records`) as the driver asks for them: what the stages
+// reading each loading stage declare they read (gt-journal: journal, strong_crossings;
+// gt-graph: snapshots; gt-report: none of them), in gt-triax's order; the manifest's own value
+// wins; a loading stage nobody reads keeps the default (all). Read from the params.yaml files
+// --emit-makefile writes, so nothing runs.
+TEST(DriverRecords, EachLoadingStageRecordsWhatItsReadersRead) {
+  Sandbox box;
+  box.write("r.yaml",
+            "pipeline: r\nrun_dir: run\nstages:\n"
+            "  pack:\n    program: gt-pack\n    outputs: [packing.h5]\n    params: {count: 150, solid_fraction: 0.45}\n"
+            "  compact:\n    program: gt-compact\n    inputs: [pack]\n    outputs: [compacted.h5]\n"
+            "  read:\n    program: gt-triax\n    inputs: [compact]\n    outputs: [triax.h5]\n"
+            "  given:\n    program: gt-triax\n    inputs: [compact]\n    outputs: [triax.h5]\n"
+            "    params: {records: [journal]}\n"
+            "  alone:\n    program: gt-triax\n    inputs: [compact]\n    outputs: [triax.h5]\n"
+            "  reported:\n    program: gt-triax\n    inputs: [compact]\n    outputs: [triax.h5]\n"
+            "  journal:\n    program: gt-journal\n    inputs: [read]\n    outputs: [journal.h5]\n"
+            "  graph:\n    program: gt-graph\n    inputs: ['read[*]/triax.h5']\n    outputs: [graph.h5]\n"
+            "  kinematics:\n    program: gt-kinematics\n    inputs: [given]\n    outputs: [kinematics.h5]\n"
+            "  report:\n    program: gt-report\n    inputs: [compact, reported]\n    outputs: [index.html]\n");
+  const auto emit = run_driver(box.dir(), {"r.yaml", "--emit-makefile", "-o", "r.mk"});
+  ASSERT_EQ(emit.exit_code, 0) << emit.output;
+  auto records = [&](const std::string& stage) {
+    std::istringstream lines(box.read("run/" + stage + "/params.yaml"));
+    for (std::string line; std::getline(lines, line);)
+      if (line.rfind("records: ", 0) == 0) return line.substr(9);
+    return std::string("(none)");
+  };
+  EXPECT_EQ(records("read"), "[\"journal\", \"strong_crossings\", \"snapshots\"]");
+  EXPECT_EQ(records("given"), "[\"journal\"]");
+  EXPECT_EQ(records("alone"), "[\"journal\", \"strong_crossings\", \"tracks\", \"snapshots\"]");
+  EXPECT_EQ(records("reported"), "[]");
+}
+
 }  // namespace
 // Every manifest shipped in pipelines/ is one gt-run accepts with the real programs: its
 // stages and inputs resolve and every parameter is one its program knows, of the right type

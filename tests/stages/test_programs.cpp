@@ -568,3 +568,89 @@ TEST(Programs, ClusterSceneRunsThroughEveryStage) {
     EXPECT_EQ(std::count(id.begin(), id.end(), id.front()), 7);
   }
 }
+
+// gt-triax's key `records` (issue 11 §3): a run that records less keeps the bits of what it
+// records. Against the full run (every record): the final state and /series are identical, a
+// journal without strong_crossings holds exactly the full journal's creations and extinctions
+// (same steps, pairs and counts), /tracks and the snapshots are absent when not asked for, and
+// /records says what is there. The stages that read a missing record refuse the file with exit
+// 2 naming /records; crossings without the journal are refused up front.
+TEST(Programs, TriaxRecordsOnlyWhatItIsAskedForWithTheFullRunsBits) {
+  const std::string state = compacted();
+  const std::string common = " --threads 1 --set final_strain=0.002 --set 'snapshot_strains=[0.0, 0.001]' "
+                             "--set 'track_window=[0.0, 0.001]' --set track_count=5 --set strong_check_interval=1";
+  const Result full = run("gt-triax -i " + state + " -o full.h5" + common);
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  const Result lean = run("gt-triax -i " + state + " -o lean.h5" + common + " --set 'records=[journal]'");
+  ASSERT_EQ(lean.exit_code, 0) << lean.err;
+  const Result none = run("gt-triax -i " + state + " -o none.h5" + common + " --set 'records=[]'");
+  ASSERT_EQ(none.exit_code, 0) << none.err;
+  const io::File f = io::open_checked((work_dir() / "full.h5").string(), {"graintrace.triax"});
+  const io::File l = io::open_checked((work_dir() / "lean.h5").string(), {"graintrace.triax"});
+  const io::File n = io::open_checked((work_dir() / "none.h5").string(), {"graintrace.triax"});
+  EXPECT_EQ(f.root().string_attribute("records"), "journal strong_crossings tracks snapshots");
+  EXPECT_EQ(l.root().string_attribute("records"), "journal");
+  EXPECT_EQ(n.root().string_attribute("records"), "");
+  for (const char* path : {"particles/all/position", "particles/all/velocity", "particles/all/angular_velocity",
+                           "series/stress", "series/void_ratio", "series/friction_work"}) {
+    SCOPED_TRACE(path);
+    const auto reference = f.root().read<double>(path);
+    EXPECT_EQ(l.root().read<double>(path), reference);
+    EXPECT_EQ(n.root().read<double>(path), reference);
+  }
+  // The full journal's creations and extinctions are the lean journal, row for row.
+  const auto kind = f.root().read<std::uint8_t>("journal/kind");
+  const auto step = f.root().read<std::int64_t>("journal/step");
+  const auto id = f.root().read<std::int64_t>("journal/particle_id");
+  const auto count = f.root().read<std::int32_t>("journal/contact_count");
+  std::vector<std::int64_t> kept_step, kept_id;
+  std::vector<std::int32_t> kept_count;
+  std::vector<std::uint8_t> kept_kind;
+  long crossings = 0;
+  for (std::size_t k = 0; k < kind.size(); ++k) {
+    if (kind[k] > 1) {
+      ++crossings;
+      continue;
+    }
+    kept_kind.push_back(kind[k]);
+    kept_step.push_back(step[k]);
+    kept_id.insert(kept_id.end(), {id[2 * k], id[2 * k + 1]});
+    kept_count.insert(kept_count.end(), {count[2 * k], count[2 * k + 1]});
+  }
+  EXPECT_GT(crossings, 10);
+  EXPECT_GT(kept_kind.size(), 10u);
+  EXPECT_EQ(l.root().read<std::uint8_t>("journal/kind"), kept_kind);
+  EXPECT_EQ(l.root().read<std::int64_t>("journal/step"), kept_step);
+  EXPECT_EQ(l.root().read<std::int64_t>("journal/particle_id"), kept_id);
+  EXPECT_EQ(l.root().read<std::int32_t>("journal/contact_count"), kept_count);
+  EXPECT_EQ(l.root().open_group("journal").integer_attribute("strong_check_interval"), 0);
+  EXPECT_TRUE(f.root().has("tracks"));
+  EXPECT_FALSE(l.root().has("tracks"));
+  EXPECT_EQ(f.root().open_group("snapshots").children().size(), 4u);
+  EXPECT_EQ(l.root().open_group("snapshots").children().size(), 0u);
+  EXPECT_FALSE(n.root().has("journal"));
+
+  const Result no_journal = run("gt-journal -i none.h5 -o j.h5");
+  EXPECT_EQ(no_journal.exit_code, 2) << no_journal.err;
+  EXPECT_NE(no_journal.err.find("none.h5: attribute /records = '': the loading stage recorded no journal, which "
+                                "gt-journal reads"),
+            std::string::npos)
+      << no_journal.err;
+  const Result no_snapshots = run("gt-kinematics -i lean.h5 -o k.h5");
+  EXPECT_EQ(no_snapshots.exit_code, 2) << no_snapshots.err;
+  EXPECT_NE(no_snapshots.err.find("lean.h5: attribute /records = 'journal': the loading stage recorded no snapshots"),
+            std::string::npos)
+      << no_snapshots.err;
+  EXPECT_FALSE(fs::exists(work_dir() / "j.h5"));
+  EXPECT_FALSE(fs::exists(work_dir() / "k.h5"));
+  EXPECT_EQ(run("gt-journal -i lean.h5 -o j.h5").exit_code, 0) << "a journal without crossings is still a journal";
+  const Result crossings_alone = run("gt-triax -i " + state + " -o x.h5" + common + " --set 'records=[strong_crossings]'");
+  EXPECT_EQ(crossings_alone.exit_code, 2);
+  EXPECT_NE(crossings_alone.err.find("key 'records': strong_crossings are rows of the journal"), std::string::npos)
+      << crossings_alone.err;
+  const Result misspelt = run("gt-triax -i " + state + " -o x.h5" + common + " --set 'records=[jornal]'");
+  EXPECT_EQ(misspelt.exit_code, 2);
+  EXPECT_NE(misspelt.err.find("key 'records': 'jornal' is not one of journal, strong_crossings, tracks, snapshots"),
+            std::string::npos)
+      << misspelt.err;
+}

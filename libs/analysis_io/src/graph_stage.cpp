@@ -86,6 +86,7 @@ GraphResult analyse_triax_graph(const std::filesystem::path& triax_path, const G
   if (!(options.chains.top_fraction > 0.0 && options.chains.top_fraction <= 1.0))
     throw bad_input("key 'chain_top_fraction': must be in (0, 1]");
   const io::File file = io::open_checked(triax_path.string(), {"graintrace.triax"});
+  require_record(file, "snapshots", "gt-graph");
   const auto snapshots = list_snapshots(file);
   const auto pairs = snapshot_pairs(snapshots);
   GraphResult result;

@@ -76,6 +76,7 @@ void write_population(const io::Group& root, const std::string& name, const anal
 analysis::JournalResult analyse_triax_journal(const std::filesystem::path& triax_path,
                                               const JournalStageOptions& options) {
   const io::File file = io::open_checked(triax_path.string(), {"graintrace.triax"});
+  require_record(file, "journal", "gt-journal");
   const double start_strain = 0.0;
   double end_strain = final_strain(file);
   // Sphere clusters: gt-triax journals the strong state of particle pairs (the paper's rule).

@@ -220,6 +220,7 @@ std::vector<TrackKinematics> analyse_tracks(const io::File& file, analysis::Roll
 KinematicsResult analyse_triax_kinematics(const std::filesystem::path& triax_path,
                                           const KinematicsStageOptions& options) {
   const io::File file = io::open_checked(triax_path.string(), {"graintrace.triax"});
+  require_record(file, "snapshots", "gt-kinematics");
   const MemberRadii members = MemberRadii::read(file);
   const auto snapshots = list_snapshots(file);
   auto pairs = snapshot_pairs(snapshots);

@@ -2,6 +2,7 @@
 #include "graintrace/analysis_io/triax_reader.hpp"
 
 #include <algorithm>
+#include <sstream>
 #include <cmath>
 #include <map>
 #include <set>
@@ -59,6 +60,23 @@ std::uint32_t Snapshot::row(std::int64_t particle_id) const {
 Vec3 Snapshot::branch(const SnapshotContact& c) const {
   const Vec3 n(c.image[0], c.image[1], c.image[2]);
   return position[row(c.particle_id[1])] + cell * n - position[row(c.particle_id[0])];
+}
+
+bool has_record(const io::File& file, std::string_view record) {
+  const io::Group root = file.root();
+  if (!root.has_attribute("records")) return true;
+  std::istringstream names(root.string_attribute("records"));
+  for (std::string name; names >> name;)
+    if (name == record) return true;
+  return false;
+}
+
+void require_record(const io::File& file, std::string_view record, std::string_view reader) {
+  if (has_record(file, record)) return;
+  throw bad_input(file.name() + ": attribute /records = '" + file.root().string_attribute("records") +
+                  "': the loading stage recorded no " + std::string(record) + ", which " + std::string(reader) +
+                  " reads (rerun it with key 'records' including " + std::string(record) +
+                  "; gt-run asks for it when a stage that reads it takes this output)");
 }
 
 std::vector<SnapshotInfo> list_snapshots(const io::File& file) {

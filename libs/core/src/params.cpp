@@ -1,5 +1,6 @@
 #include "graintrace/core/params.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -62,6 +63,19 @@ Range Range::parse(const std::string& text, const std::string& where) {
   return range;
 }
 
+namespace {
+ParamSpec spec_of(std::string name, ParamType type, ParamValue value, std::string unit, std::string description, Range range) {
+  ParamSpec spec;
+  spec.name = std::move(name);
+  spec.type = type;
+  spec.default_value = std::move(value);
+  spec.unit = std::move(unit);
+  spec.description = std::move(description);
+  spec.range = range;
+  return spec;
+}
+}  // namespace
+
 ParamTable& ParamTable::add(ParamSpec spec) {
   if (find(spec.name) != nullptr) throw std::logic_error("parameter declared twice: " + spec.name);
   const auto* number = std::get_if<double>(&spec.default_value);
@@ -73,29 +87,64 @@ ParamTable& ParamTable::add(ParamSpec spec) {
 }
 ParamTable& ParamTable::integer(std::string name, std::int64_t value, std::string unit, std::string description,
                                 Range range) {
-  return add({std::move(name), ParamType::integer, value, std::move(unit), std::move(description), range});
+  return add(spec_of(std::move(name), ParamType::integer, value, std::move(unit), std::move(description), range));
 }
 ParamTable& ParamTable::real(std::string name, double value, std::string unit, std::string description, Range range) {
-  return add({std::move(name), ParamType::real, value, std::move(unit), std::move(description), range});
+  return add(spec_of(std::move(name), ParamType::real, value, std::move(unit), std::move(description), range));
 }
 ParamTable& ParamTable::boolean(std::string name, bool value, std::string description) {
-  return add({std::move(name), ParamType::boolean, value, "", std::move(description), Range{}});
+  return add(spec_of(std::move(name), ParamType::boolean, value, "", std::move(description), Range{}));
 }
 ParamTable& ParamTable::string(std::string name, std::string value, std::string description) {
-  return add({std::move(name), ParamType::string, std::move(value), "", std::move(description), Range{}});
+  return add(spec_of(std::move(name), ParamType::string, std::move(value), "", std::move(description), Range{}));
 }
 ParamTable& ParamTable::real_list(std::string name, std::vector<double> value, std::string unit, std::string description,
                                   Range range) {
-  return add({std::move(name), ParamType::real_list, std::move(value), std::move(unit), std::move(description), range});
+  return add(spec_of(std::move(name), ParamType::real_list, std::move(value), std::move(unit), std::move(description), range));
 }
 ParamTable& ParamTable::string_list(std::string name, std::vector<std::string> value, std::string description) {
-  return add({std::move(name), ParamType::string_list, std::move(value), "", std::move(description), Range{}});
+  return add(spec_of(std::move(name), ParamType::string_list, std::move(value), "", std::move(description), Range{}));
 }
 
 ParamTable& ParamTable::inherited() {
   if (specs_.empty()) throw std::logic_error("inherited() before any parameter");
   specs_.back().inherited = true;
   return *this;
+}
+
+ParamTable& ParamTable::choices(std::vector<std::string> values) {
+  if (specs_.empty() || (specs_.back().type != ParamType::string && specs_.back().type != ParamType::string_list))
+    throw std::logic_error("choices() after a parameter that is not a string or string list");
+  ParamSpec& spec = specs_.back();
+  spec.choices = std::move(values);
+  const auto allowed = [&](const std::string& v) {
+    return std::find(spec.choices.begin(), spec.choices.end(), v) != spec.choices.end();
+  };
+  if (const auto* one = std::get_if<std::string>(&spec.default_value); one && !allowed(*one))
+    throw std::logic_error("parameter " + spec.name + ": default outside its choices");
+  if (const auto* list = std::get_if<std::vector<std::string>>(&spec.default_value))
+    for (const auto& v : *list)
+      if (!allowed(v)) throw std::logic_error("parameter " + spec.name + ": default outside its choices");
+  return *this;
+}
+
+ParamTable& ParamTable::records() {
+  if (specs_.empty() || specs_.back().type != ParamType::string_list || specs_.back().choices.empty())
+    throw std::logic_error("records() after a parameter that is not a string list with choices");
+  if (records_param() != nullptr) throw std::logic_error("records() declared twice");
+  specs_.back().records = true;
+  return *this;
+}
+
+ParamTable& ParamTable::reads(std::vector<std::string> names) {
+  reads_ = std::move(names);
+  return *this;
+}
+
+const ParamSpec* ParamTable::records_param() const {
+  for (const auto& spec : specs_)
+    if (spec.records) return &spec;
+  return nullptr;
 }
 
 const ParamSpec* ParamTable::find(std::string_view name) const {
@@ -106,7 +155,7 @@ const ParamSpec* ParamTable::find(std::string_view name) const {
 
 std::string ParamTable::describe_yaml() const {
   YAML::Emitter out;
-  out << YAML::BeginSeq;
+  out << YAML::BeginMap << YAML::Key << "parameters" << YAML::Value << YAML::BeginSeq;
   for (const auto& spec : specs_) {
     out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << spec.name << YAML::Key << "type"
         << YAML::Value << std::string(param_type_name(spec.type)) << YAML::Key << "default"
@@ -114,9 +163,13 @@ std::string ParamTable::describe_yaml() const {
         << spec.unit << YAML::Key << "description" << YAML::Value << spec.description;
     if (!spec.range.unbounded()) out << YAML::Key << "range" << YAML::Value << spec.range.text();
     if (spec.inherited) out << YAML::Key << "inherited" << YAML::Value << true;
+    if (!spec.choices.empty()) out << YAML::Key << "choices" << YAML::Value << YAML::Flow << spec.choices;
+    if (spec.records) out << YAML::Key << "records" << YAML::Value << true;
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
+  if (reads_) out << YAML::Key << "reads" << YAML::Value << YAML::Flow << *reads_;
+  out << YAML::EndMap;
   return out.c_str();
 }
 
@@ -128,8 +181,13 @@ ParamTable ParamTable::from_describe_yaml(const std::string& text, const std::st
   } catch (const YAML::Exception& e) {
     throw bad_input(source + ": parameter description is not YAML: " + e.msg);
   }
-  if (!root.IsSequence()) throw bad_input(source + ": parameter description is not a list");
-  for (const auto& item : root) {
+  if (!root.IsMap() || !root["parameters"].IsSequence())
+    throw bad_input(source + ": parameter description is not a mapping with a list 'parameters'");
+  if (const YAML::Node reads = root["reads"]) {
+    if (!reads.IsSequence()) throw bad_input(source + ": 'reads' is not a list");
+    table.reads_ = reads.as<std::vector<std::string>>();
+  }
+  for (const auto& item : root["parameters"]) {
     ParamSpec spec;
     spec.name = item["name"].as<std::string>();
     spec.type = param_type_from_name(item["type"].as<std::string>(), source);
@@ -138,6 +196,8 @@ ParamTable ParamTable::from_describe_yaml(const std::string& text, const std::st
     if (item["range"]) spec.range = Range::parse(item["range"].as<std::string>(), source + ": " + spec.name);
     spec.default_value = convert_param(spec, YAML::Load(item["default"].as<std::string>()), source);
     spec.inherited = item["inherited"] && item["inherited"].as<bool>();
+    if (item["choices"]) spec.choices = item["choices"].as<std::vector<std::string>>();
+    spec.records = item["records"] && item["records"].as<bool>();
     table.add(std::move(spec));
   }
   return table;
@@ -208,6 +268,17 @@ ParamValue convert_param(const ParamSpec& spec, const YAML::Node& node, const st
   if (const auto* real = std::get_if<double>(&value)) check_range(spec, *real, where);
   if (const auto* list = std::get_if<std::vector<double>>(&value))
     for (double item : *list) check_range(spec, item, where);
+  if (!spec.choices.empty()) {
+    auto check_choice = [&](const std::string& v) {
+      if (std::find(spec.choices.begin(), spec.choices.end(), v) != spec.choices.end()) return;
+      std::string names;
+      for (const auto& c : spec.choices) names += (names.empty() ? "" : ", ") + c;
+      throw bad_input(where + ": key '" + spec.name + "': '" + v + "' is not one of " + names);
+    };
+    if (const auto* one = std::get_if<std::string>(&value)) check_choice(*one);
+    if (const auto* strings = std::get_if<std::vector<std::string>>(&value))
+      for (const auto& v : *strings) check_choice(v);
+  }
   return value;
 }
 

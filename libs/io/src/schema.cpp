@@ -266,12 +266,23 @@ void validate(const File& file, const Schema& kind) {
                           kind.name + ", version " + std::to_string(kind.version) + ")");
     }
   }
+  // A group marked required: false may be absent with everything under it.
+  auto under_absent_optional_group = [&](const std::string& path) {
+    for (auto slash = path.rfind('/'); slash != std::string::npos && slash > 0; slash = path.rfind('/', slash - 1)) {
+      const std::string parent = path.substr(0, slash);
+      if (root.has(parent)) return false;
+      for (const auto& rule : kind.groups)
+        if (rule.path == parent && !rule.required) return true;
+    }
+    return false;
+  };
   for (const auto& rule : kind.datasets)
     for (const auto& path : expand(root, rule.path)) {
     const std::string instance = instance_of(rule.path, path);  // dimensions "X*" bind per instance
     const std::string where = file.name() + ": dataset " + path;
     if (!root.is_dataset(path)) {
       if (!rule.required && !root.has(path)) continue;
+      if (!root.has(path) && under_absent_optional_group(path)) continue;
       throw bad_input(where + " is missing (schema " + kind.name + ", version " + std::to_string(kind.version) + ")");
     }
     const Dtype dtype = root.dataset_dtype(path);

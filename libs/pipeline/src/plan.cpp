@@ -5,6 +5,7 @@
 #include <cctype>
 #include <map>
 #include <set>
+#include <utility>
 
 #include "graintrace/core/error.hpp"
 #include "graintrace/core/params.hpp"
@@ -194,6 +195,35 @@ std::string branch_label(const Binding& binding, const Manifest& manifest, const
 
 }  // namespace
 
+/// Per manifest stage whose program has optional records (ParamSpec::records): the records the
+/// stages reading its output declare they read (ParamTable::reads; a program that declares
+/// nothing may read any), in the program's order; none (nullopt) for a stage nobody reads,
+/// which keeps the program's default: its output is then the product.
+std::vector<std::optional<YAML::Node>> asked_records(const Manifest& manifest,
+                                                      const std::vector<std::optional<Program>>& programs) {
+  std::vector<std::optional<YAML::Node>> asked(manifest.stages.size());
+  for (std::size_t d = 0; d < manifest.stages.size(); ++d) {
+    const ParamSpec* records = programs[d]->table.records_param();
+    if (records == nullptr) continue;
+    std::set<std::string> wanted;
+    bool read = false;
+    for (std::size_t c = 0; c < manifest.stages.size(); ++c)
+      for (const auto& ref : manifest.stages[c].inputs)
+        if (ref.stage == manifest.stages[d].name) {
+          read = true;
+          const auto& reads = programs[c]->table.reads();
+          if (reads) wanted.insert(reads->begin(), reads->end());
+          else wanted.insert(records->choices.begin(), records->choices.end());
+        }
+    if (!read) continue;
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const auto& name : records->choices)
+      if (wanted.count(name) != 0) list.push_back(name);
+    asked[d] = list;
+  }
+  return asked;
+}
+
 Plan make_plan(const Manifest& manifest, const std::filesystem::path& run_dir, const std::filesystem::path& program_dir) {
   Diagnostics diag;
   std::map<std::string, Program> known;
@@ -232,6 +262,7 @@ Plan make_plan(const Manifest& manifest, const std::filesystem::path& run_dir, c
       }
   }
   const std::vector<Values> variants = variant_list(manifest);
+  const std::vector<std::optional<YAML::Node>> asked = asked_records(manifest, programs);
 
   Plan plan{manifest.pipeline, run_dir, {}};
   std::vector<Binding> bindings;                                           // per planned stage
@@ -289,6 +320,10 @@ Plan make_plan(const Manifest& manifest, const std::filesystem::path& run_dir, c
           for (const auto& value : combo) given[value.key] = value.node;
           if (const auto own = reach.find(d); own != reach.end())
             for (const auto& value : own->second) given[value.key] = value.node;
+          if (asked[d]) {  // what its readers read, unless the manifest says
+            const std::string& key = programs[d]->table.records_param()->name;
+            if (!std::as_const(given)[key]) given[key] = *asked[d];
+          }
           planned.params_yaml = Params::resolve(programs[d]->table, given, manifest.source).canonical_yaml();
           auto add_upstream = [&](std::size_t producer) {
             if (std::find(planned.upstream.begin(), planned.upstream.end(), producer) == planned.upstream.end())

@@ -19,6 +19,7 @@
 #include <span>
 #include <string>
 #include <unordered_map>
+#include <string_view>
 #include <vector>
 
 #include "graintrace/analysis/graph.hpp"
@@ -72,6 +73,13 @@ struct Snapshot {
   /// Branch vector x_second + H n − x_first of contact k, m.
   [[nodiscard]] Vec3 branch(const SnapshotContact& contact) const;
 };
+
+/// Whether the loading stage recorded `record` (journal, strong_crossings, tracks, snapshots)
+/// into `file`: its attribute /records names it, or the file predates that attribute.
+[[nodiscard]] bool has_record(const io::File& file, std::string_view record);
+/// bad_input naming the file and /records when `record` was not recorded; `reader` is the
+/// stage that needs it.
+void require_record(const io::File& file, std::string_view record, std::string_view reader);
 
 /// Every snapshot of the file, by step (then name).
 [[nodiscard]] std::vector<SnapshotInfo> list_snapshots(const io::File& file);

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -61,6 +62,12 @@ struct ParamSpec {
   Range range;              ///< allowed values (numbers and number lists)
   bool inherited = false;   ///< no default of its own: taken from the program's input when not given
                             ///< (default_value is the fallback for inputs that carry none)
+  std::vector<std::string> choices;  ///< strings and string lists: the values allowed (empty: any)
+  /// The program's optional records (a string list over `choices`): what it writes beyond its
+  /// main output. The driver sets it, unless the manifest does, to what the stages that read
+  /// this one's output declare they read (ParamTable::reads); a program run by hand writes
+  /// every record (the default).
+  bool records = false;
 };
 
 /// The parameters a program accepts.
@@ -76,10 +83,21 @@ class ParamTable {
   ParamTable& string_list(std::string name, std::vector<std::string> value, std::string description);
   /// Mark the parameter declared last as inherited (ParamSpec::inherited).
   ParamTable& inherited();
+  /// Restrict the string (list) parameter declared last to `values`.
+  ParamTable& choices(std::vector<std::string> values);
+  /// Mark the string list declared last as the program's optional records (ParamSpec::records).
+  ParamTable& records();
+  /// The records of its inputs the program reads (names of the producers' ParamSpec::records
+  /// choices; an empty list: none, only the main output). Not declared: it may read any.
+  ParamTable& reads(std::vector<std::string> names);
+  [[nodiscard]] const std::optional<std::vector<std::string>>& reads() const { return reads_; }
+  /// The parameter marked records(), if any.
+  [[nodiscard]] const ParamSpec* records_param() const;
 
   [[nodiscard]] const std::vector<ParamSpec>& specs() const { return specs_; }
   [[nodiscard]] const ParamSpec* find(std::string_view name) const;
-  /// The table as YAML (a list of {name, type, default, unit, description}), for the driver.
+  /// The table as YAML, for the driver: `parameters:` (a list of {name, type, default, unit,
+  /// description, and range, inherited, choices, records where set}) and `reads:` when declared.
   [[nodiscard]] std::string describe_yaml() const;
   /// Rebuild a table from `describe_yaml()` output; `source` names it in errors.
   [[nodiscard]] static ParamTable from_describe_yaml(const std::string& text, const std::string& source);
@@ -87,6 +105,7 @@ class ParamTable {
  private:
   ParamTable& add(ParamSpec spec);
   std::vector<ParamSpec> specs_;
+  std::optional<std::vector<std::string>> reads_;
 };
 
 /// Converts one YAML value to the declared type; throws bad_input naming `where` and the key.
