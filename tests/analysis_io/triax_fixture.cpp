@@ -149,7 +149,7 @@ void fill_the_rest(const io::Group& root) {
     for (const auto& [path, instance] : expand(root, rule.path)) {
       const io::Group g = path == "/" ? root.open_group("/") : ensure_group(root, path);
       for (const auto& a : rule.attributes) {
-        if (g.has_attribute(a.name)) continue;
+        if (!a.required || g.has_attribute(a.name)) continue;
         if (a.dtype == io::Dtype::string && !a.shape.empty()) g.set_attribute(a.name, std::vector<std::string>(3, ""));
         else if (a.dtype == io::Dtype::string) g.set_attribute(a.name, std::string());
         else if (a.dtype == io::Dtype::float64) g.set_attribute(a.name, 0.0);
