@@ -7,6 +7,9 @@
 #include "../common/jammed_packing.hpp"
 
 #include <benchmark/benchmark.h>
+#include <graintrace/contact/registry.hpp>
+
+#include <string>
 
 using namespace graintrace::dem;
 
@@ -46,6 +49,27 @@ void run(benchmark::State& state, bool triaxial) {
   state.counters["Z"] = compute_diagnostics(system).coordination;
 }
 
+// The lean paths (SimulationOptions::lean, issue 11 §3) against the full path on the held
+// packing, one thread: range(0) model (0 linear, 1 hertz_mindlin, 2 jager), range(1) friction
+// x 10 (0: frictionless), range(2) lean (1) or full (0). No damping, so the lean path also
+// skips the damping terms.
+void BM_LeanPath(benchmark::State& state) {
+  System system = jammed();
+  const char* models[] = {"linear", "hertz_mindlin", "jager"};
+  system.set_law(graintrace::contact::make_law(models[state.range(0)],
+                                               {{"friction", 0.1 * static_cast<double>(state.range(1))}}, "bench"));
+  SimulationOptions options;
+  options.threads = 1;
+  options.lean = state.range(2) != 0;
+  Simulation sim(system, options);
+  sim.step(200);
+  constexpr std::int64_t k_steps = 100;
+  for (auto _ : state) sim.step(k_steps);
+  state.SetItemsProcessed(state.iterations() * k_steps * k_count);
+  state.SetLabel(std::string(models[state.range(0)]) + (state.range(1) == 0 ? " frictionless" : " mu 0.6") +
+                 (state.range(2) != 0 ? ", lean" : ", full"));
+}
+
 void BM_HeldJammed(benchmark::State& state) { run(state, false); }
 void BM_TriaxialJammed(benchmark::State& state) { run(state, true); }
 
@@ -53,4 +77,9 @@ void BM_TriaxialJammed(benchmark::State& state) { run(state, true); }
 
 BENCHMARK(BM_HeldJammed)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TriaxialJammed)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LeanPath)
+    ->ArgsProduct({{0, 1, 2}, {0, 6}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 BENCHMARK_MAIN();
