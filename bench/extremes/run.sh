@@ -30,6 +30,8 @@ cases=(
   "size ratio 1:20|count=150 diameter_min=0.015e-3 diameter_median=0.165e-3 diameter_max=0.3e-3|-|final_strain=0.002"
   "dt 0.9 critical|count=150|safety_factor=0.9|final_strain=0.002 safety_factor=0.9"
   "dt 1.1 critical|count=150|time_step=@1.1 force_time_step=true|-"
+  "dt 2 critical|count=150|time_step=@2 force_time_step=true|-"
+  "dt 4 critical|count=150|time_step=@4 force_time_step=true|-"
   "p 1 kPa|count=150|target_pressure=1e3|final_strain=0.002 target_pressure=1e3"
   "p 10 MPa|count=150|target_pressure=1e7|final_strain=0.002 target_pressure=1e7"
   "I 0.1|count=150|-|final_strain=0.05 inertial_number=0.1"

@@ -165,6 +165,11 @@ TEST(Messages, SoftMaterialAndOversizedTimeStepNameTheirKeys) {
                   2, {"max_strain_rate", "per step"});
   expect_one_line(run("gt-compact --log-level error -i p.h5 -o x.h5 --set friction=0"), 2,
                   {"friction", "normal_damping_ratio", "local_damping", "nothing dissipates"});
+  // A forced step 4x the Rayleigh step of the smallest sphere (3.95e-8 s): the blow-up is caught
+  // (exit 3) and blamed on the step, not on the material.
+  ASSERT_EQ(run("gt-pack --log-level error --set count=150 --set solid_fraction=0.35 -o p150.h5").exit_code, 0);
+  expect_one_line(run("gt-compact --log-level error -i p150.h5 -o x.h5 --set time_step=1.6e-7 --set force_time_step=true"),
+                  3, {"overlap", "time step", "stable limit", "key 'time_step'", "force_time_step"});
   EXPECT_FALSE(fs::exists(dir() / "x.h5"));
 }
 

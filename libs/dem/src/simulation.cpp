@@ -1000,9 +1000,14 @@ void Simulation::check_health(bool full_scan) {
       };
       msg << "particles id " << p.id[body_of(s.first[pr])] << " and id " << p.id[body_of(s.second[pr])]
           << (clusters_ ? " (member spheres)" : "") << " overlap by " << max_overlap_ratio_
-          << " of the smaller radius, above key 'max_overlap_ratio' = " << options_.max_overlap_ratio
-          << ": the material is too soft for the load (key 'shear_modulus'), or the time step or loading rate is "
-             "too large";
+          << " of the smaller radius, above key 'max_overlap_ratio' = " << options_.max_overlap_ratio;
+      if (const double limit = critical_time_step(); dt_ > limit) {
+        msg << ": the time step " << dt_ << " s is " << dt_ / limit
+            << " x the stable limit of this scene (key 'time_step', accepted by force_time_step)";
+      } else {
+        msg << ": the material is too soft for the load (key 'shear_modulus'), or the time step or loading rate is "
+               "too large";
+      }
     } else {
       msg << "non-finite contact overlap";
     }
