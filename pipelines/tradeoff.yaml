@@ -92,10 +92,12 @@ stages:
     inputs: ['report[*]']
     outputs: [index.html]
     params:
-      # Damping has no "finer" end: it is measured against the paper's setting. Every other
-      # axis against its most expensive setting (I 1e-4, safety factor 0.05, jager, 6400
-      # spheres, a check every step, a series row every 100 steps, every snapshot).
-      finest: [body_damping_ratio=reference]
+      # Damping has no "finer" end: it is measured against the paper's setting. The recording
+      # axes against their most detailed setting (a strong/weak check every step, a series row
+      # every 100 steps, every snapshot: the reference), named here because their costs differ
+      # by less than a shared machine's noise. Every other axis against its most expensive
+      # setting (I 1e-4, safety factor 0.05, jager, 6400 spheres).
+      finest: [body_damping_ratio=reference, strong_check_interval=1, series_interval=100, snapshot_strains=reference]
 # One setting at a time; the reference is the params above. A group of keys is one setting
 # (damping off, and strong: all three ratios together). strong_check_interval, series_interval
 # and snapshot_strains change what is recorded, not the motion: their cost and their effect
