@@ -697,6 +697,8 @@ int main(int argc, char** argv) {
       const io::Group root = file.root();
       io::stamp(root, io::schema("graintrace.triax"), context.provenance.program, context.provenance.version);
       stages::write_state(root, final_state, initial.cell.lattice(), "triax");
+      // What LAMMPS can give of gt-triax's records: no strong/weak crossings, no tracks.
+      root.set_attribute("records", std::string("journal snapshots"));
       // The series through the writer gt-triax uses, with NaN where LAMMPS books nothing.
       stages::Series series(series_interval, false);
       for (const auto& r : rows) {

@@ -296,7 +296,8 @@ int main(int argc, char** argv) {
     checkpoints.remove();
     output_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto d = dem::compute_diagnostics(system);
-    spdlog::info("reached -eps11 {:.4f}: p {:.5g} Pa, q/p {:.4f}, void ratio {:.4f}; {} journal events, {} snapshots (records: {})",
+    spdlog::info("reached -eps11 {:.4f}: p {:.5g} Pa, q/p {:.4f}, void ratio {:.4f}; {} journal events, {} snapshots "
+                 "(records: {})",
                  axial(), d.pressure, d.deviator_stress / d.pressure, d.void_ratio, journal.size(), snapshots.size(),
                  record_list.empty() ? std::string("none") : record_list);
     log_quasi_static(quasi_static, params, servo);

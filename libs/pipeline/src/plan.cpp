@@ -193,8 +193,6 @@ std::string branch_label(const Binding& binding, const Manifest& manifest, const
   return label;
 }
 
-}  // namespace
-
 /// Per manifest stage whose program has optional records (ParamSpec::records): the records the
 /// stages reading its output declare they read (ParamTable::reads; a program that declares
 /// nothing may read any), in the program's order; none (nullopt) for a stage nobody reads,
@@ -223,6 +221,8 @@ std::vector<std::optional<YAML::Node>> asked_records(const Manifest& manifest,
   }
   return asked;
 }
+
+}  // namespace
 
 Plan make_plan(const Manifest& manifest, const std::filesystem::path& run_dir, const std::filesystem::path& program_dir) {
   Diagnostics diag;
