@@ -107,7 +107,7 @@ std::string FigureSpec::gnuplot_script(const std::filesystem::path& svg, const s
   out += "set title " + quoted(title) + " noenhanced\n";
   out += "set xlabel " + quoted(x_label) + " noenhanced\n";
   out += "set ylabel " + quoted(y_label) + " noenhanced\n";
-  out += "set key noenhanced top right box opaque\n";
+  out += "set key noenhanced outside below center horizontal box\n";  // never over the data
   out += "set grid\nset offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05\n";
   if (log_x) out += "set logscale x\nset format x '%g'\n";
   if (log_y) out += "set logscale y\n";
