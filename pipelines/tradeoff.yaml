@@ -9,7 +9,7 @@
 # constant p = 100 kPa to -eps11 = 5 %, which keeps a branch at the paper's I near 6 CPU
 # minutes. The 6400-sphere paper scene peaks late (11-15 %, bench/results/2026-12-16-paper-
 # spheres-46pct.md); this 1600-sphere one peaked within 5 % (3.4 %, bench/results/2026-12-16-
-# tradeoff-partial.md), and where a branch does not, "peak phi" is the largest phi up to 5 %.
+# tradeoff.md), and where a branch does not, "peak phi" is the largest phi up to 5 %.
 # Snapshots, chi and the chain reference are placed inside 5 % (0.03 stands for the paper's 6 %).
 #
 # Cost: every branch records its CPU and wall seconds (cost.* in measures.yaml); the whole

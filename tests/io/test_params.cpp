@@ -113,4 +113,8 @@ TEST(Params, RecordsChoicesAndReadsSurviveTheDescription) {
   EXPECT_EQ(message_of([&] { (void)Params::resolve(rebuilt, YAML::Load("records: [journal, jornal]"), "p.yaml"); }),
             "p.yaml:1:10: key 'records': 'jornal' is not one of journal, tracks, snapshots");
   EXPECT_EQ(Params::resolve(rebuilt, YAML::Load("records: []"), "p.yaml").string_list("records").size(), 0u);
+  // A program built before `reads` existed printed the bare list: still read, declaring no reads.
+  const auto old = ParamTable::from_describe_yaml("- {name: count, type: integer, default: '10'}\n", "old");
+  ASSERT_EQ(old.specs().size(), 1u);
+  EXPECT_FALSE(old.reads().has_value());
 }

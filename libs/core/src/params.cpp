@@ -181,13 +181,15 @@ ParamTable ParamTable::from_describe_yaml(const std::string& text, const std::st
   } catch (const YAML::Exception& e) {
     throw bad_input(source + ": parameter description is not YAML: " + e.msg);
   }
-  if (!root.IsMap() || !root["parameters"].IsSequence())
+  // A program built before `reads` existed prints the bare list (it declares no reads).
+  const YAML::Node list = root.IsSequence() ? root : root["parameters"];
+  if (!list.IsSequence())
     throw bad_input(source + ": parameter description is not a mapping with a list 'parameters'");
-  if (const YAML::Node reads = root["reads"]) {
-    if (!reads.IsSequence()) throw bad_input(source + ": 'reads' is not a list");
-    table.reads_ = reads.as<std::vector<std::string>>();
+  if (root.IsMap() && root["reads"]) {
+    if (!root["reads"].IsSequence()) throw bad_input(source + ": 'reads' is not a list");
+    table.reads_ = root["reads"].as<std::vector<std::string>>();
   }
-  for (const auto& item : root["parameters"]) {
+  for (const auto& item : list) {
     ParamSpec spec;
     spec.name = item["name"].as<std::string>();
     spec.type = param_type_from_name(item["type"].as<std::string>(), source);
