@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <vector>
 
 namespace geom = graintrace::geom;
 
@@ -27,6 +29,12 @@ inline System two_spheres(const geom::PeriodicCell& cell, const Vec3& x1, const 
   s.add_sphere(0, r, x1);
   s.add_sphere(1, r, x2);
   return s;
+}
+
+/// Same length and the same bytes (bit-identical doubles, including the sign of zero).
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
 /// Row of the particle with stable id `id`.

@@ -62,11 +62,6 @@ struct ResumableRun {
   }
 };
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
-}
-
 /// Names of the entries whose bits differ (or that one image lacks).
 std::vector<std::string> differing_entries(const KernelImage& a, const KernelImage& b) {
   std::vector<std::string> out;

@@ -46,11 +46,6 @@ Outcome run(int threads, bool vector_kernel = true, const std::string& model = "
   return out;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 void expect_bit_identical(const Outcome& one, const Outcome& two) {
   const Particles& a = one.system.particles;
   const Particles& b = two.system.particles;

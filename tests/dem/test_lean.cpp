@@ -63,11 +63,6 @@ Outcome run(const Case& c) {
   return out;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 bool same_event(const ContactEvent& a, const ContactEvent& b) {
   return a.kind == b.kind && a.step == b.step && a.first_id == b.first_id && a.second_id == b.second_id &&
          a.normal_force == b.normal_force;
