@@ -131,12 +131,20 @@ int main(int argc, char** argv) {
       stages::check_material_for_pressure(system, target, params.real("max_overlap_ratio"), "target_pressure");
       // Frictionless and undamped, nothing dissipates: the packing rings for ever at the target
       // pressure (150 spheres: kinetic/elastic still 1.06 after 6.3e6 steps, bench/extremes).
+      // Viscous contact damping under Kuhn's rule (damping_only_sticking) acts only on contacts
+      // that do not slide, and at friction 0 every moving contact slides: no damping either
+      // (150 spheres, normal damping 0.03: unbalanced 0.39 after 2e7 steps, bench/extremes).
       auto law_value = [&](const char* name) { return system.law.has(name) ? system.law.value(name) : 0.0; };
-      if (law_value("friction") == 0 && law_value("normal_damping_ratio") == 0 && law_value("body_damping_ratio") == 0 &&
+      const bool viscous = law_value("normal_damping_ratio") > 0 && law_value("damping_only_sticking") == 0;
+      if (law_value("friction") == 0 && !viscous && law_value("body_damping_ratio") == 0 &&
           params.real("local_damping") == 0)
-        throw bad_input("key 'friction' = 0 with keys 'normal_damping_ratio', 'body_damping_ratio' and 'local_damping' "
-                        "all 0: nothing dissipates energy, so the packing can never come to rest at target_pressure "
-                        "(give one of them a value)");
+        throw bad_input(std::string("key 'friction' = 0 with keys 'body_damping_ratio' and 'local_damping' 0 and ") +
+                        (law_value("normal_damping_ratio") > 0
+                             ? "'normal_damping_ratio' acting only on sticking contacts (damping_only_sticking), which "
+                               "a frictionless contact never is"
+                             : "'normal_damping_ratio' 0") +
+                        ": nothing dissipates energy, so the packing can never come to rest at target_pressure "
+                        "(give body_damping_ratio or local_damping a value, or set damping_only_sticking: false)");
     }
     dem::IsotropicServo servo({target, params.real("relaxation_time"), params.real("max_strain_rate")});
     if (mode == "servo") {

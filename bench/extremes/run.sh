@@ -25,6 +25,7 @@ cases=(
   "nu 0.49|count=150|poisson_ratio=0.49|final_strain=0.002"
   "mu 0, undamped|count=150|friction=0|-"
   "mu 0, damped|count=150|friction=0 normal_damping_ratio=0.03|final_strain=0.002"
+  "mu 0, damped always|count=150|friction=0 normal_damping_ratio=0.03 damping_only_sticking=false|final_strain=0.002"
   "mu 10|count=150|friction=10|final_strain=0.002"
   "size ratio 1:10|count=150 diameter_min=0.03e-3 diameter_median=0.165e-3 diameter_max=0.3e-3|-|final_strain=0.002"
   "size ratio 1:20|count=150 diameter_min=0.015e-3 diameter_median=0.165e-3 diameter_max=0.3e-3|-|final_strain=0.002"

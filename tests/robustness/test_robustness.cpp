@@ -165,6 +165,9 @@ TEST(Messages, SoftMaterialAndOversizedTimeStepNameTheirKeys) {
                   2, {"max_strain_rate", "per step"});
   expect_one_line(run("gt-compact --log-level error -i p.h5 -o x.h5 --set friction=0"), 2,
                   {"friction", "normal_damping_ratio", "local_damping", "nothing dissipates"});
+  // Kuhn's viscous damping acts only on sticking contacts, and a frictionless one never sticks.
+  expect_one_line(run("gt-compact --log-level error -i p.h5 -o x.h5 --set friction=0 --set normal_damping_ratio=0.03"),
+                  2, {"friction", "damping_only_sticking", "nothing dissipates"});
   // A forced step 4x the Rayleigh step of the smallest sphere (3.95e-8 s): the blow-up is caught
   // (exit 3) and blamed on the step, not on the material.
   ASSERT_EQ(run("gt-pack --log-level error --set count=150 --set solid_fraction=0.35 -o p150.h5").exit_code, 0);
