@@ -11,15 +11,11 @@ strain=${1:-0.005}
 threads=${2:-1}
 bin=build/release/bin
 work=${GT_BENCH_DIR:-build/bench-contact-models}
-mkdir -p "$work"
-if [ ! -f "$work/compacted.h5" ]; then
-  "$bin/gt-pack" --log-level warn --set count=6400 --set solid_fraction=0.4 --set diameter_min=0.075e-3 \
-    --set diameter_median=0.165e-3 --set diameter_max=0.28e-3 --set seed=1 -o "$work/packing.h5"
-  "$bin/gt-compact" --log-level warn --threads "$threads" -i "$work/packing.h5" -o "$work/compacted.h5"
-fi
+source bench/common/paper_state.sh
+state=$(paper_state "$bin" "$work" "$threads")
 for model in hertz_mindlin jager; do
   start=$(date +%s.%N)
-  "$bin/gt-triax" --threads "$threads" -i "$work/compacted.h5" -o "$work/triax-$model.h5" \
+  "$bin/gt-triax" --threads "$threads" -i "$state" -o "$work/triax-$model.h5" \
     --set model=$model --set contact_override=true --set inertial_number=3e-4 --set final_strain="$strain" \
     --set 'snapshot_strains=[0.0]' --set checkpoint_minutes=0 2> "$work/triax-$model.log"
   end=$(date +%s.%N)

@@ -5,9 +5,15 @@
 //   graintrace_lammps_side run STEPS THREADS    step the same packing with the same model, time
 //                                               step and skin; print particle-steps/s and the
 //                                               kernel's time split
-// Both halves start from the cached packing of bench/common/jammed_packing.hpp at rest with no
-// tangential history, static cell (L = 0), no damping of any kind.
+//   graintrace_lammps_side export-state STATE DATA PARAMS
+//                                               the same export for a graintrace.state file (the
+//                                               triaxial mode of run.sh): its spheres, and dt and
+//                                               skin as gt-triax's defaults set them on it
+// The static halves start from the cached packing of bench/common/jammed_packing.hpp at rest with
+// no tangential history, static cell (L = 0), no damping of any kind.
 #include "../common/jammed_packing.hpp"
+
+#include <graintrace/stages/state_io.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -25,8 +31,7 @@ SimulationOptions comparison_options(int threads) {
   return o;
 }
 
-int export_lammps(const std::string& data_path, const std::string& params_path) {
-  System s = graintrace::bench::jammed_packing(GRAINTRACE_BENCH_CACHE);
+int export_lammps(System& s, const std::string& data_path, const std::string& params_path) {
   Simulation sim(s, comparison_options(1));
   const Mat3& h = s.cell.lattice();
   if (h(0, 1) != 0.0 || h(0, 2) != 0.0 || h(1, 0) != 0.0 || h(1, 2) != 0.0 || h(2, 0) != 0.0 || h(2, 1) != 0.0) {
@@ -59,6 +64,10 @@ int export_lammps(const std::string& data_path, const std::string& params_path) 
   std::fprintf(params, "variable E equal %.17g\n", young_modulus);
   std::fprintf(params, "variable nu equal %.17g\n", poisson_ratio);
   std::fprintf(params, "variable mu equal %.17g\n", friction);
+  // For the triaxial mode's lateral barostat: the state's mean stress and its affine bulk stiffness.
+  sim.refresh();
+  std::fprintf(params, "variable p0 equal %.17g\n", sim.stress().trace() / 3.0);
+  std::fprintf(params, "variable bulk equal %.17g\n", sim.bulk_stiffness());
   std::fclose(params);
   std::printf("exported %zu spheres: dt %.6g s, skin %.6g m, E %.6g Pa, nu %.3g, mu %.3g\n", p.size(), sim.time_step(),
               sim.skin(), young_modulus, poisson_ratio, friction);
@@ -91,8 +100,20 @@ int run(std::int64_t steps, int threads) {
 
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
-  if (mode == "export" && argc == 4) return export_lammps(argv[2], argv[3]);
+  if (mode == "export" && argc == 4) {
+    System s = graintrace::bench::jammed_packing(GRAINTRACE_BENCH_CACHE);
+    return export_lammps(s, argv[2], argv[3]);
+  }
+  if (mode == "export-state" && argc == 5) {
+    graintrace::stages::Scene scene = graintrace::stages::read_scene(argv[2]);
+    if (!scene.law || scene.kind != "graintrace.state") {
+      std::fprintf(stderr, "export-state: %s is not a graintrace.state file\n", argv[2]);
+      return 2;
+    }
+    scene.system.law = *scene.law;
+    return export_lammps(scene.system, argv[3], argv[4]);
+  }
   if (mode == "run" && argc == 4) return run(std::atoll(argv[2]), std::atoi(argv[3]));
-  std::fprintf(stderr, "usage: %s export DATA PARAMS | run STEPS THREADS\n", argv[0]);
+  std::fprintf(stderr, "usage: %s export DATA PARAMS | run STEPS THREADS | export-state STATE DATA PARAMS\n", argv[0]);
   return 2;
 }
