@@ -422,6 +422,10 @@ enum PairSum : int {
 /// Partial sums per chunk: touching pair k (in chunk order) adds to partial sum k mod 4 in
 /// every width, and the four are added in one fixed order, so the bits do not depend on it.
 constexpr int k_partials = 4;
+/// Doubles per 64-byte cache line, and how many pair groups ahead the force loop prefetches
+/// wide history records.
+constexpr std::size_t k_doubles_per_line = 8;
+constexpr std::size_t k_prefetch_ahead = 4;
 
 }  // namespace
 
@@ -544,6 +548,18 @@ void Simulation::force_loop(double increment_dt) {
     }
     std::size_t group_index = 0;
     for (std::size_t k = 0; k < count; k += W, ++group_index) {
+      if constexpr (k_width > k_doubles_per_line) {
+        // Records wider than a cache line (jager: 83 doubles, 11 lines) of the touching pair
+        // k_prefetch_ahead groups on: the touching pairs are scattered through the listed ones,
+        // so the hardware prefetcher does not see them coming, and the model would otherwise
+        // wait on memory at its first read of every record.
+        const std::size_t ahead = k + k_prefetch_ahead * W;
+        for (std::size_t q = ahead; q < std::min(count, ahead + W); ++q) {
+          const double* next = history + static_cast<std::size_t>(acc.touching_pairs[q]) * k_width;
+          for (std::size_t m = 0; m < k_width; m += k_doubles_per_line) __builtin_prefetch(next + m, 1, 3);
+          __builtin_prefetch(next + k_width - 1, 1, 3);
+        }
+      }
       const int lanes = static_cast<int>(std::min<std::size_t>(W, count - k));
       std::size_t pr[W];
       std::size_t slot[W];

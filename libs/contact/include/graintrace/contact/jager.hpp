@@ -209,24 +209,30 @@ struct JagerModel {
       const double ey = b.p[1] - (a.p[1] + t * (next.p[1] - a.p[1]));
       return std::sqrt(ex * ex + ey * ey);
     }
-    /// |slope(k-1 -> k) - slope(k -> next)| / (mu kappa): how far leg k bends the profile.
-    [[nodiscard]] double bend(int k, const Leg& next, double mu_kappa) const {
+    /// |slope(k-1 -> k) - slope(k -> next)| / (mu kappa): how far leg k bends the profile,
+    /// `next` being the breakpoint (depth, p).
+    [[nodiscard]] double bend(int k, double depth, const double p[2], double mu_kappa) const {
       const Leg& a = leg[k - 1];
       const Leg& b = leg[k];
       const double d1 = b.depth - a.depth;
-      const double d2 = next.depth - b.depth;
+      const double d2 = depth - b.depth;
       if (!(d1 > 0.0) || !(d2 > 0.0) || !(mu_kappa > 0.0)) return k_unbounded;
-      const double gx = (b.p[0] - a.p[0]) / d1 - (next.p[0] - b.p[0]) / d2;
-      const double gy = (b.p[1] - a.p[1]) / d1 - (next.p[1] - b.p[1]) / d2;
+      const double gx = (b.p[0] - a.p[0]) / d1 - (p[0] - b.p[0]) / d2;
+      const double gy = (b.p[1] - a.p[1]) / d1 - (p[1] - b.p[1]) / d2;
       return std::sqrt(gx * gx + gy * gy) / mu_kappa;
     }
     /// Push breakpoint (depth, p): the top breakpoint is dropped when the new leg continues the
     /// top leg's slope within tolerance (x mu kappa); when the budget is full, the interior
-    /// breakpoint whose removal moves Phi least is dropped.
+    /// breakpoint whose removal moves Phi least is dropped. The new breakpoint is written field
+    /// by field into its slot (its integrals follow from integrate_from): built as a Leg on the
+    /// stack and copied, it cost a store-forwarding stall on every push (a tenth of the
+    /// model's time; bench/results/2026-12-17-triax-vs-lammps.md).
     void push(double depth, const double p[2], const Constants& c) {
-      Leg next{depth, {p[0], p[1]}, {0.0, 0.0}, 0.0};
-      if (size >= 2 && bend(size - 1, next, c.mu_kappa) <= c.merge_tolerance) --size;
-      leg[size++] = next;
+      if (size >= 2 && bend(size - 1, depth, p, c.mu_kappa) <= c.merge_tolerance) --size;
+      Leg& next = leg[size++];
+      next.depth = depth;
+      next.p[0] = p[0];
+      next.p[1] = p[1];
       if (size > c.max_legs) {
         int best = 1;
         double best_deviation = deviation(1, leg[2]);
