@@ -157,98 +157,118 @@ struct JagerModel {
     return s;
   }
 
-  /// A working copy of a contact's stack (the history record holds it field by field).
+  /// A contact's stack, worked on in place in its history record (the record's leg arrays, no
+  /// copy: loading and storing a working copy was a fifth of the model's time). Slots above
+  /// the final size that this evaluation used, or that the record held before, are zeroed by
+  /// finish(), so a record's bits are its state.
   struct Stack {
-    Leg leg[k_max_legs + 1];  ///< one spare slot for the push before a budget merge
-    int size = 0;
+    History<double>& h;
+    int size;
+    int high_water;  ///< slots [0, high_water) may hold data: zeroed above size by finish()
 
-    void load(const History<double>& h) {
-      size = static_cast<int>(h.legs);
-      for (int k = 0; k < size; ++k) {
-        leg[k] = {h.leg_depth[k],
-                  {h.leg_position[2 * k], h.leg_position[2 * k + 1]},
-                  {h.leg_integral[2 * k], h.leg_integral[2 * k + 1]},
-                  h.leg_integral_square[k]};
-      }
+    explicit Stack(History<double>& record) : h(record), size(static_cast<int>(record.legs)), high_water(size) {}
+
+    [[nodiscard]] Leg get(int k) const {
+      return {h.leg_depth[k],
+              {h.leg_position[2 * k], h.leg_position[2 * k + 1]},
+              {h.leg_integral[2 * k], h.leg_integral[2 * k + 1]},
+              h.leg_integral_square[k]};
     }
-    /// Write the stack back; slots it no longer uses are zeroed, so a record's bits are its state.
-    void store(History<double>& h) const {
-      const int previous = static_cast<int>(h.legs);
+    void set(int k, const Leg& l) {
+      h.leg_depth[k] = l.depth;
+      h.leg_position[2 * k] = l.p[0];
+      h.leg_position[2 * k + 1] = l.p[1];
+      h.leg_integral[2 * k] = l.i1[0];
+      h.leg_integral[2 * k + 1] = l.i1[1];
+      h.leg_integral_square[k] = l.i2;
+    }
+    /// The stack is `count` legs long from here on (a pop, or a reset to the bottom leg).
+    void resize(int count) {
+      size = count;
+      high_water = std::max(high_water, size);
+    }
+    [[nodiscard]] Leg top() const { return get(size - 1); }
+    [[nodiscard]] double depth(int k) const { return h.leg_depth[k]; }
+    [[nodiscard]] double px(int k) const { return h.leg_position[2 * k]; }
+    [[nodiscard]] double py(int k) const { return h.leg_position[2 * k + 1]; }
+
+    /// Record the size and zero the slots no longer used.
+    void finish() {
       h.legs = size;
-      for (int k = 0; k < std::max(size, previous); ++k) {
-        const bool used = k < size;
-        h.leg_depth[k] = used ? leg[k].depth : 0.0;
-        h.leg_position[2 * k] = used ? leg[k].p[0] : 0.0;
-        h.leg_position[2 * k + 1] = used ? leg[k].p[1] : 0.0;
-        h.leg_integral[2 * k] = used ? leg[k].i1[0] : 0.0;
-        h.leg_integral[2 * k + 1] = used ? leg[k].i1[1] : 0.0;
-        h.leg_integral_square[k] = used ? leg[k].i2 : 0.0;
-      }
+      for (int k = size; k < high_water; ++k) set(k, Leg{0.0, {0.0, 0.0}, {0.0, 0.0}, 0.0});
     }
-    [[nodiscard]] const Leg& top() const { return leg[size - 1]; }
     /// Recompute the integrals of legs [from, size) from their predecessors.
     void integrate_from(int from) {
       for (int k = std::max(from, 1); k < size; ++k) {
-        const Leg& a = leg[k - 1];
-        Leg& b = leg[k];
-        const Segment s = segment(a.depth, b.depth, a.p, b.p);
-        b.i1[0] = a.i1[0] + s.i1[0];
-        b.i1[1] = a.i1[1] + s.i1[1];
-        b.i2 = a.i2 + s.i2;
+        const double pa[2] = {px(k - 1), py(k - 1)};
+        const double pb[2] = {px(k), py(k)};
+        const Segment s = segment(depth(k - 1), depth(k), pa, pb);
+        h.leg_integral[2 * k] = h.leg_integral[2 * (k - 1)] + s.i1[0];
+        h.leg_integral[2 * k + 1] = h.leg_integral[2 * (k - 1) + 1] + s.i1[1];
+        h.leg_integral_square[k] = h.leg_integral_square[k - 1] + s.i2;
       }
-      if (from <= 0 && size > 0) leg[0].i1[0] = leg[0].i1[1] = leg[0].i2 = 0.0;
+      if (from <= 0 && size > 0) h.leg_integral[0] = h.leg_integral[1] = h.leg_integral_square[0] = 0.0;
     }
-    /// |Phi_k - line(Phi_{k-1} -> next)| at zeta_k (m): what dropping breakpoint k moves Phi by.
-    [[nodiscard]] double deviation(int k, const Leg& next) const {
-      const Leg& a = leg[k - 1];
-      const Leg& b = leg[k];
-      const double span = next.depth - a.depth;
+    /// |Phi_k - line(Phi_{k-1} -> next)| at zeta_k (m): what dropping breakpoint k moves Phi by,
+    /// `next` being the breakpoint (depth, p).
+    [[nodiscard]] double deviation(int k, double next_depth, double next_x, double next_y) const {
+      const double span = next_depth - depth(k - 1);
       if (!(span > 0.0)) return 0.0;
-      const double t = (b.depth - a.depth) / span;
-      const double ex = b.p[0] - (a.p[0] + t * (next.p[0] - a.p[0]));
-      const double ey = b.p[1] - (a.p[1] + t * (next.p[1] - a.p[1]));
+      const double t = (depth(k) - depth(k - 1)) / span;
+      const double ex = px(k) - (px(k - 1) + t * (next_x - px(k - 1)));
+      const double ey = py(k) - (py(k - 1) + t * (next_y - py(k - 1)));
       return std::sqrt(ex * ex + ey * ey);
     }
     /// |slope(k-1 -> k) - slope(k -> next)| / (mu kappa): how far leg k bends the profile,
     /// `next` being the breakpoint (depth, p).
-    [[nodiscard]] double bend(int k, double depth, const double p[2], double mu_kappa) const {
-      const Leg& a = leg[k - 1];
-      const Leg& b = leg[k];
-      const double d1 = b.depth - a.depth;
-      const double d2 = depth - b.depth;
+    [[nodiscard]] double bend(int k, double next_depth, const double p[2], double mu_kappa) const {
+      const double d1 = depth(k) - depth(k - 1);
+      const double d2 = next_depth - depth(k);
       if (!(d1 > 0.0) || !(d2 > 0.0) || !(mu_kappa > 0.0)) return k_unbounded;
-      const double gx = (b.p[0] - a.p[0]) / d1 - (p[0] - b.p[0]) / d2;
-      const double gy = (b.p[1] - a.p[1]) / d1 - (p[1] - b.p[1]) / d2;
+      const double gx = (px(k) - px(k - 1)) / d1 - (p[0] - px(k)) / d2;
+      const double gy = (py(k) - py(k - 1)) / d1 - (p[1] - py(k)) / d2;
       return std::sqrt(gx * gx + gy * gy) / mu_kappa;
     }
     /// Push breakpoint (depth, p): the top breakpoint is dropped when the new leg continues the
     /// top leg's slope within tolerance (x mu kappa); when the budget is full, the interior
-    /// breakpoint whose removal moves Phi least is dropped. The new breakpoint is written field
-    /// by field into its slot (its integrals follow from integrate_from): built as a Leg on the
-    /// stack and copied, it cost a store-forwarding stall on every push (a tenth of the
-    /// model's time; bench/results/2026-12-17-triax-vs-lammps.md).
-    void push(double depth, const double p[2], const Constants& c) {
-      if (size >= 2 && bend(size - 1, depth, p, c.mu_kappa) <= c.merge_tolerance) --size;
-      Leg& next = leg[size++];
-      next.depth = depth;
-      next.p[0] = p[0];
-      next.p[1] = p[1];
-      if (size > c.max_legs) {
+    /// breakpoint whose removal moves Phi least is dropped first (the new breakpoint being the
+    /// successor of the top one), so the record's k_max_legs slots always suffice.
+    void push(double new_depth, const double p[2], const Constants& c) {
+      if (size >= 2 && bend(size - 1, new_depth, p, c.mu_kappa) <= c.merge_tolerance) --size;
+      int from = size;
+      if (size + 1 > c.max_legs) {
+        auto next_of = [&](int k, double& d, double& x, double& y) {
+          if (k + 1 < size) {
+            d = depth(k + 1), x = px(k + 1), y = py(k + 1);
+          } else {
+            d = new_depth, x = p[0], y = p[1];
+          }
+        };
+        double d = 0.0, x = 0.0, y = 0.0;
+        next_of(1, d, x, y);
         int best = 1;
-        double best_deviation = deviation(1, leg[2]);
-        for (int k = 2; k < size - 1; ++k) {
-          const double d = deviation(k, leg[k + 1]);
-          if (d < best_deviation) {
-            best_deviation = d;
+        double best_deviation = deviation(1, d, x, y);
+        for (int k = 2; k < size; ++k) {
+          next_of(k, d, x, y);
+          const double dk = deviation(k, d, x, y);
+          if (dk < best_deviation) {
+            best_deviation = dk;
             best = k;
           }
         }
-        for (int k = best; k < size - 1; ++k) leg[k] = leg[k + 1];
+        for (int k = best; k + 1 < size; ++k) {
+          h.leg_depth[k] = h.leg_depth[k + 1];
+          h.leg_position[2 * k] = h.leg_position[2 * (k + 1)];
+          h.leg_position[2 * k + 1] = h.leg_position[2 * (k + 1) + 1];
+        }
         --size;
-        integrate_from(best);
-      } else {
-        integrate_from(size - 1);
+        from = best;
       }
+      h.leg_depth[size] = new_depth;
+      h.leg_position[2 * size] = p[0];
+      h.leg_position[2 * size + 1] = p[1];
+      resize(size + 1);
+      integrate_from(from);
     }
   };
 
@@ -316,7 +336,7 @@ struct JagerModel {
     const double delta = k.overlap;
     const double sqrt_r = std::sqrt(k.effective_radius);
     const double mk = c.mu_kappa;
-    Stack st;
+    Stack st(h);
     double delta_old = k.previous_overlap;
     double s_old[2];
     double energy_old;
@@ -333,8 +353,8 @@ struct JagerModel {
       const V3<double> axis = ax <= ay && ax <= az ? V3<double>{1, 0, 0} : (ay <= az ? V3<double>{0, 1, 0} : V3<double>{0, 0, 1});
       e1 = axpy(axis, -dot(axis, n), n);
       h.frame_handedness = 1.0;
-      st.size = 1;
-      st.leg[0] = Leg{0.0, {0.0, 0.0}, {0.0, 0.0}, 0.0};
+      st.resize(1);
+      st.set(0, Leg{0.0, {0.0, 0.0}, {0.0, 0.0}, 0.0});
     } else {
       s_old[0] = h.slip[0];
       s_old[1] = h.slip[1];
@@ -345,7 +365,6 @@ struct JagerModel {
       t_old[1] = dot(h.tangential_force, e2_old);
       e1 = carry_with_contact_plane(h.frame_axis, k.previous_normal, n, k.twirl_angle);
       e1 = axpy(e1, -dot(e1, n), n);  // keep it in the plane against rounding drift
-      st.load(h);
     }
     e1 = scale(1.0 / std::sqrt(norm2(e1)), e1);
     const V3<double> e2 = scale(h.frame_handedness, cross(n, e1));
@@ -357,24 +376,24 @@ struct JagerModel {
     double s[2] = {s_old[0] + du[0], s_old[1] + du[1]};
 
     // 1. The old apex becomes a breakpoint of the trial profile.
-    if (st.top().depth < delta_old) st.push(delta_old, s_old, c);
+    if (st.depth(st.size - 1) < delta_old) st.push(delta_old, s_old, c);
     // 2. Breakpoints at or beyond the new overlap leave contact.
     Leg popped{};
     bool any_popped = false;
-    while (st.size > 1 && st.top().depth >= delta) {
+    while (st.size > 1 && st.depth(st.size - 1) >= delta) {
       popped = st.top();
-      --st.size;
+      st.resize(st.size - 1);
       any_popped = true;
     }
     // 3. Breakpoints outside the new Coulomb cone slip.
-    auto outside = [&](const Leg& l) {
-      const double x = s[0] - l.p[0], y = s[1] - l.p[1];
-      const double r = mk * (delta - l.depth);
+    auto outside = [&](int k) {
+      const double x = s[0] - st.px(k), y = s[1] - st.py(k);
+      const double r = mk * (delta - st.depth(k));
       return x * x + y * y > r * r;
     };
-    while (st.size > 0 && outside(st.top())) {
+    while (st.size > 0 && outside(st.size - 1)) {
       popped = st.top();
-      --st.size;
+      st.resize(st.size - 1);
       any_popped = true;
     }
     ModelOutput<double> out;
@@ -384,8 +403,8 @@ struct JagerModel {
       const double norm = std::sqrt(x * x + y * y);
       const double r = mk * delta;
       const double p0[2] = {s[0] - r * x / norm, s[1] - r * y / norm};
-      st.size = 1;
-      st.leg[0] = Leg{0.0, {p0[0], p0[1]}, {0.0, 0.0}, 0.0};
+      st.resize(1);
+      st.set(0, Leg{0.0, {p0[0], p0[1]}, {0.0, 0.0}, 0.0});
       out.sliding = true;
     } else if (any_popped) {  // partial slip: the cone generator from the crossing point to the apex
       const Leg inside = st.top();
@@ -400,15 +419,15 @@ struct JagerModel {
     if (s[0] * s[0] + s[1] * s[1] > 256.0 * mk * mk * delta * delta) {
       const double shift[2] = {s[0], s[1]};
       for (int j = 0; j < st.size; ++j) {
-        st.leg[j].p[0] -= shift[0];
-        st.leg[j].p[1] -= shift[1];
+        h.leg_position[2 * j] -= shift[0];
+        h.leg_position[2 * j + 1] -= shift[1];
       }
       s[0] = s[1] = 0.0;
       st.integrate_from(0);
     }
 
     // 5. Force and energy from the integrals up to the apex.
-    const Leg& top = st.top();
+    const Leg top = st.top();
     const Segment last = segment(top.depth, delta, top.p, s);
     const double i1[2] = {top.i1[0] + last.i1[0], top.i1[1] + last.i1[1]};
     const double i2 = top.i2 + last.i2;
@@ -436,7 +455,7 @@ struct JagerModel {
     h.slip[0] = s[0];
     h.slip[1] = s[1];
     h.tangential_energy = energy;
-    st.store(h);
+    st.finish();
     return out;
   }
 
