@@ -139,8 +139,12 @@ struct JagerModel {
     j0 = 2.0 * d;
     const double den = d + 2.0 * sa;
     if (den > 0.0) {
-      w1 = 2.0 * d * (d / 3.0 + sa) / den;
-      w2 = 2.0 * d * (d * d / 5.0 + sa * d + 4.0 * a / 3.0) / (den * den);
+      // One division: the constants' and den's reciprocals multiply (each divide is 13 cycles
+      // of latency on the model's critical path; this differs from dividing by at most an ulp).
+      constexpr double k_third = 1.0 / 3.0, k_fifth = 1.0 / 5.0, k_four_thirds = 4.0 / 3.0;
+      const double inverse = 1.0 / den;
+      w1 = 2.0 * d * (d * k_third + sa) * inverse;
+      w2 = 2.0 * d * (d * d * k_fifth + sa * d + a * k_four_thirds) * (inverse * inverse);
     } else {
       w1 = w2 = 0.0;
     }
