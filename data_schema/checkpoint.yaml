@@ -7,7 +7,9 @@ description: >
   exact state (dem::KernelImage: one dataset per entry, entry names with '/' written as '.';
   the list and meaning are in libs/dem/src/checkpoint.cpp). /records holds what the stage
   recorded so far, in the layout of its output (for gt-triax: /records/series,
-  /records/journal, /records/snapshots as in triax.yaml). The stage resumes only from a
+  /records/journal, /records/snapshots as in triax.yaml; for gt-compact: /records attributes
+  settled_void_ratio and settled_steps, the void ratio and step of each friction-search stage
+  settled so far, empty lists before the first). The stage resumes only from a
   checkpoint whose `resume_key` (SHA-256 of program version, resolved parameters and input
   hashes) matches the run asked for; /stage attributes hold its own counters, and
   `image_sha256` (when present) the SHA-256 of the kernel entries (name, then bytes), checked
