@@ -1,7 +1,7 @@
 # Output of gt-journal: contact longevities, creation / separation rates and the persistence
 # of strong contacts, from the contact journal of a triax file.
 schema: graintrace.journal
-version: 2
+version: 3
 description: >
   Paper "Contact Longevity" (Table 2) and "Persistence of Strong Contacts" (Fig. 8); the
   definitions are those of libs/analysis/README.md (Journal). Strains: longevities are elapsed
@@ -28,14 +28,22 @@ description: >
   particle pairs strong by their total normal force against the mean pair total —
   (s = -eps11, positive in compression, as everywhere in graintrace analysis outputs), and
   for each elapsed strain the number (persisted) and fraction that stayed strong without
-  interruption through [reference, reference + elapsed]. Where reference + elapsed lies
+  interruption through [reference, reference + elapsed]: at every crossing the recorder
+  journalled when the attribute sample_interval is 0 (gt-journal's strong_sample_interval,
+  default), else at the looks reference + k sample_interval and at the horizon itself. Where reference + elapsed lies
   past the end of loading (or the reference was not reached) neither is observed: persisted
   and fraction are NaN there (persisted is float64 for that reason; elsewhere it holds a
-  whole number).
+  whole number). strong_at_both_ends / fraction_both_ends count the reference's strong
+  members that are strong again at reference + elapsed, whatever happened in between (weak
+  for a while, or parted and re-formed between the same members): what a study that sampled
+  the strong state only at the two ends would report, an upper bound on persisted; NaN
+  where persisted is.
 history:
   1: first version
   2: /strong/persisted is float64, NaN past the end of loading (was int64 holding the censored
      count there); rate intervals no longer end in a sliver row (rate_tail_merge_fraction)
+  3: /strong/strong_at_both_ends and /strong/fraction_both_ends (strong at the reference and
+     at reference + elapsed, not necessarily in between); /strong@sample_interval
 dimensions:
   B: longevity histogram bins
   B1: longevity histogram edges (B + 1)
@@ -80,6 +88,7 @@ groups:
       reference_strain: {type: float64}
       strong_at_reference: {type: int64}
       alive_at_reference: {type: int64}
+      sample_interval: {type: float64}
 datasets:
   /longevity_edges: {dtype: float64, shape: [B1], unit: "1", description: "logarithmic bin edges, elapsed |d eps11|"}
   /contacts/initial/histogram_counts: {dtype: float64, shape: [B], unit: "1"}
@@ -107,3 +116,5 @@ datasets:
   /strong/elapsed: {dtype: float64, shape: [S], unit: "1", description: "elapsed d eps11 after the reference"}
   /strong/persisted: {dtype: float64, shape: [S], unit: "", description: "whole-number count; NaN past the end of loading", nonfinite: true}
   /strong/fraction: {dtype: float64, shape: [S], unit: "1", description: "NaN past the end of loading", nonfinite: true}
+  /strong/strong_at_both_ends: {dtype: float64, shape: [S], unit: "", description: "whole-number count; NaN past the end of loading", nonfinite: true}
+  /strong/fraction_both_ends: {dtype: float64, shape: [S], unit: "1", description: "NaN past the end of loading", nonfinite: true}

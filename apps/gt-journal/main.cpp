@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
       .real("strong_reference_strain", d.strong_reference_strain, "1",
             "-eps11 at which the strong subset is taken (paper: 0.01)", Range::closed(0, 1))
       .real_list("strong_elapsed", d.strong_elapsed, "1", "elapsed strains d eps11 of the persistence curve (Fig. 8)")
+      .real("strong_sample_interval", d.strong_sample_interval, "1",
+            "judge persistence from looks at the strong state every this much -eps11 (0: every journalled crossing)",
+            Range::closed(0, 1))
       .real("longevity_histogram_min", d.longevity_histogram_min, "1", "lower edge of the longevity histogram, |d eps11|", Range::positive())
       .real("longevity_histogram_max", d.longevity_histogram_max, "1", "upper edge of the longevity histogram, |d eps11|", Range::positive())
       .integer("longevity_bins_per_decade", static_cast<std::int64_t>(d.longevity_bins_per_decade), "",
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
       throw bad_input("key 'rate_tail_merge_fraction': must be in [0, 1)");
     o.strong_reference_strain = p.real("strong_reference_strain");
     o.strong_elapsed = p.real_list("strong_elapsed");
+    o.strong_sample_interval = p.real("strong_sample_interval");
     o.longevity_histogram_min = p.real("longevity_histogram_min");
     o.longevity_histogram_max = p.real("longevity_histogram_max");
     if (o.rate_edges.empty() && !(o.rate_interval > 0)) throw bad_input("key 'rate_interval': must be positive");

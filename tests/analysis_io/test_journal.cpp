@@ -94,13 +94,20 @@ TEST(GtJournal, KnownLifetimes) {
   EXPECT_DOUBLE_EQ(fraction[1], 0.5);
   EXPECT_TRUE(std::isnan(fraction[2])) << "past the end of loading";
   // persisted: counts where observed, NaN past the end (issue 8 §5: it held the censored
-  // count 1 of (4,5), still strong at the end); float64 as journal.yaml version 2 says.
+  // count 1 of (4,5), still strong at the end); float64 as journal.yaml (since version 2) says.
   EXPECT_EQ(f.root().dataset_dtype("strong/persisted"), io::Dtype::float64);
   const auto persisted = f.root().read<double>("strong/persisted");
   ASSERT_EQ(persisted.size(), 3u);
   EXPECT_EQ(persisted[0], 2.0);
   EXPECT_EQ(persisted[1], 1.0);
   EXPECT_TRUE(std::isnan(persisted[2])) << "past the end of loading: " << persisted[2];
+  // Strong at both ends (version 3): (2,3) never returns, so the same counts.
+  const auto both = f.root().read<double>("strong/strong_at_both_ends");
+  ASSERT_EQ(both.size(), 3u);
+  EXPECT_EQ(both[0], 2.0);
+  EXPECT_EQ(both[1], 1.0);
+  EXPECT_TRUE(std::isnan(both[2]));
+  EXPECT_TRUE(std::isnan(f.root().read<double>("strong/fraction_both_ends")[2]));
   EXPECT_NEAR(attr(f, "summary", "strain_end"), 0.01, 1e-12);
   EXPECT_EQ(count(f, "summary", "events"), 6);
   EXPECT_EQ(f.root().open_group("provenance").string_attribute("program"), "gt-journal");

@@ -75,9 +75,12 @@ void write_journal_input(const std::string& name) {
         strong.set_attribute("reference_strain", 0.01);
         strong.set_attribute("strong_at_reference", std::int64_t{40});
         strong.set_attribute("alive_at_reference", std::int64_t{100});
+        strong.set_attribute("sample_interval", 0.0);
         strong.write("elapsed", std::vector<double>{0.001, 0.01, 0.1}, {3}, "1");
         strong.write("persisted", std::vector<double>{36, 19, 3}, {3}, "");
         strong.write("fraction", std::vector<double>{0.9, 0.475, 0.075}, {3}, "1");
+        strong.write("strong_at_both_ends", std::vector<double>{38, 25, 6}, {3}, "");
+        strong.write("fraction_both_ends", std::vector<double>{0.95, 0.625, 0.15}, {3}, "1");
       },
       {{"B", 3}, {"B1", 4}, {"R", 2}, {"S", 3}}, "collision_filter: true\nstrong_reference_strain: 0.01\n");
 }
@@ -283,7 +286,7 @@ TEST_F(GtReport, FullReportHasEverySectionAndTheFixtureNumbers) {
   EXPECT_TRUE(contains(md, "| creation rate | 612.5 | 611 | 680 | 433 | 545 |"));
   EXPECT_TRUE(contains(md, "| du_centers,t | Eq. 2 | 6.25 | 0.5 |"));
   EXPECT_TRUE(contains(md, "| du_roll | Eq. 6 | 15.8 | 0.5 |"));  // 13.75 + 2, large strains
-  EXPECT_TRUE(contains(md, "| 0.01 | 19 | 47.5 % | 42 % |"));
+  EXPECT_TRUE(contains(md, "| 0.01 | 19 | 47.5 % | 62.5 % | 42 % |"));  // strong at both ends: 25 of 40
   // graph.yaml version 2: a distance the cell is too small for is marked (here 7 and 8).
   EXPECT_TRUE(contains(md, "| 0a | 0 % | 8 | 1.7 | 0.45 (cell-limited) | 0.98 |"));
   EXPECT_TRUE(contains(md, "first: 7 hops at 0a"));

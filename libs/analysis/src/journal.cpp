@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -199,12 +200,61 @@ struct JournalAnalyzer::State {
   std::unordered_map<Key, double, KeyHash> snapshot;  // strong at reference -> strain lost
   bool snapshot_taken = false;
   std::size_t alive_at_reference = 0;
+  // Horizons ref + Δε11 in increasing order, and how many snapshot members were strong at
+  // each (filled as the stream passes it).
+  std::vector<std::size_t> horizon_order;
+  std::size_t horizons_done = 0;
+  std::int64_t looks_done = 0;  // looks ref + k h passed (strong_sample_interval h > 0)
+  std::vector<std::size_t> strong_at_horizon;
+  std::vector<std::size_t> sampled_at_horizon;
 
   State(JournalOptions o, double start_strain)
       : options(std::move(o)),
         s_start(-start_strain),
         s_last(-start_strain),
-        grid(-start_strain, options.rate_interval, options.rate_edges) {}
+        grid(-start_strain, options.rate_interval, options.rate_edges),
+        strong_at_horizon(options.strong_elapsed.size(), 0),
+        sampled_at_horizon(options.strong_elapsed.size(), 0) {
+    horizon_order.resize(options.strong_elapsed.size());
+    std::iota(horizon_order.begin(), horizon_order.end(), std::size_t{0});
+    std::stable_sort(horizon_order.begin(), horizon_order.end(), [&](std::size_t a, std::size_t b) {
+      return options.strong_elapsed[a] < options.strong_elapsed[b];
+    });
+  }
+
+  // The state at a look is the one after every event at or before it. Horizons are the
+  // points ref + Δε11; with strong_sample_interval h > 0 the looks are ref + k h (k >= 1)
+  // up to the last horizon. For each point that the next strain `s_next` passes: at a look,
+  // a member of the snapshot not strong there is lost there; at a horizon, count the
+  // members strong there (strong_at_both_ends) and those of them not lost at a look before
+  // (sampled persistence: looks at ref + k h <= ref + Δε11 and at the horizon itself).
+  void advance_samples(double s_next) {
+    if (!snapshot_taken) return;
+    const double ref = options.strong_reference_strain;
+    const double h = options.strong_sample_interval;
+    while (horizons_done < horizon_order.size()) {
+      const std::size_t next = horizon_order[horizons_done];
+      const double horizon = ref + options.strong_elapsed[next];
+      const double look = h > 0.0 ? ref + static_cast<double>(looks_done + 1) * h : k_inf;
+      if (look < horizon) {
+        if (!(s_next > look)) return;
+        for (auto& [key, lost] : snapshot)
+          if (lost == k_inf && strong_now.count(key) == 0) lost = look;
+        ++looks_done;
+        continue;
+      }
+      if (!(s_next > horizon)) return;
+      std::size_t both = 0, sampled = 0;
+      for (const auto& [key, lost] : snapshot) {
+        const bool strong = strong_now.count(key) != 0;
+        both += strong ? 1 : 0;
+        sampled += strong && lost == k_inf ? 1 : 0;
+      }
+      strong_at_horizon[next] = both;
+      sampled_at_horizon[next] = sampled;
+      ++horizons_done;
+    }
+  }
 
   [[nodiscard]] Key strong_key(const JournalEvent& e) const {
     if (options.strong_by_pair) return {e.particle_i, e.particle_j, -1, -1};
@@ -220,7 +270,8 @@ struct JournalAnalyzer::State {
 
   void lose_strong(const Key& k, double s) {
     strong_now.erase(k);
-    if (!snapshot_taken) return;
+    // Sampled persistence (h > 0) judges the state only at the sample points.
+    if (!snapshot_taken || options.strong_sample_interval > 0.0) return;
     auto it = snapshot.find(k);
     if (it != snapshot.end() && it->second == k_inf) it->second = s;
   }
@@ -367,6 +418,7 @@ void JournalAnalyzer::add_events(std::span<const JournalEvent> events) {
     st.step_last = e.step;
     const double s = -e.strain;
     st.take_snapshot_if_due(s);
+    st.advance_samples(s);
     switch (e.kind) {
       case JournalEventKind::created: st.create(e, s, false); break;
       case JournalEventKind::extinguished: st.extinguish(e, s); break;
@@ -391,6 +443,7 @@ JournalResult JournalAnalyzer::finish(double end_strain) {
                     " precedes the last event at " + std::to_string(st.s_last));
   }
   if (s_end >= o.strong_reference_strain) st.take_snapshot_if_due(std::nextafter(s_end, k_inf));
+  st.advance_samples(std::nextafter(s_end, k_inf));
 
   for (const auto& [key, life] : st.live_contacts) st.censor_life(st.contacts, life, s_end);
   for (const auto& [key, life] : st.live_pairs) st.censor_life(st.neighbours, life, s_end);
@@ -480,19 +533,25 @@ JournalResult JournalAnalyzer::finish(double end_strain) {
   sp.strong_at_reference = st.snapshot.size();
   sp.alive_at_reference = st.alive_at_reference;
   sp.elapsed = o.strong_elapsed;
-  for (double d : o.strong_elapsed) {
-    const double horizon = o.strong_reference_strain + d;
-    std::size_t kept = 0;
-    for (const auto& [key, lost] : st.snapshot) {
-      if (lost > horizon) ++kept;
-    }
+  sp.sample_interval = o.strong_sample_interval;
+  const auto share = [&](std::size_t count) {
+    return st.snapshot.empty() ? k_nan : static_cast<double>(count) / static_cast<double>(st.snapshot.size());
+  };
+  for (std::size_t k = 0; k < o.strong_elapsed.size(); ++k) {
+    const double horizon = o.strong_reference_strain + o.strong_elapsed[k];
     // Past the end of loading the count is censored (contacts not yet lost may still be), so
     // it is not reported at all.
     const bool observed = st.snapshot_taken && horizon <= s_end;
+    std::size_t kept = st.sampled_at_horizon[k];
+    if (!(o.strong_sample_interval > 0.0)) {
+      kept = 0;
+      for (const auto& [key, lost] : st.snapshot) kept += lost > horizon ? 1 : 0;
+    }
+    const std::size_t both = st.strong_at_horizon[k];
     sp.persisted.push_back(observed ? std::optional<std::size_t>(kept) : std::nullopt);
-    sp.fraction.push_back(observed && !st.snapshot.empty()
-                              ? static_cast<double>(kept) / static_cast<double>(st.snapshot.size())
-                              : k_nan);
+    sp.fraction.push_back(observed ? share(kept) : k_nan);
+    sp.strong_at_both_ends.push_back(observed ? std::optional<std::size_t>(both) : std::nullopt);
+    sp.fraction_both_ends.push_back(observed ? share(both) : k_nan);
   }
   return out;
 }

@@ -116,14 +116,20 @@ void write_journal_file(const std::filesystem::path& path, const analysis::Journ
     strong.set_attribute("reference_strain", s.reference_strain);
     strong.set_attribute("strong_at_reference", static_cast<std::int64_t>(s.strong_at_reference));
     strong.set_attribute("alive_at_reference", static_cast<std::int64_t>(s.alive_at_reference));
+    strong.set_attribute("sample_interval", s.sample_interval);
     write_reals(strong, "elapsed", s.elapsed, "1");
     // A count past the end of loading is not observed: NaN, as the schema allows (not the
     // censored count of contacts still strong at the end).
-    std::vector<double> persisted;
-    for (const auto& kept : s.persisted)
-      persisted.push_back(kept ? static_cast<double>(*kept) : std::numeric_limits<double>::quiet_NaN());
-    write_reals(strong, "persisted", persisted, "");
+    auto counts = [](const std::vector<std::optional<std::size_t>>& kept) {
+      std::vector<double> out;
+      for (const auto& k : kept)
+        out.push_back(k ? static_cast<double>(*k) : std::numeric_limits<double>::quiet_NaN());
+      return out;
+    };
+    write_reals(strong, "persisted", counts(s.persisted), "");
     write_reals(strong, "fraction", s.fraction, "1");
+    write_reals(strong, "strong_at_both_ends", counts(s.strong_at_both_ends), "");
+    write_reals(strong, "fraction_both_ends", s.fraction_both_ends, "1");
   });
 }
 

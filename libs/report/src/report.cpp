@@ -957,26 +957,34 @@ class Builder {
     const auto elapsed = strong.read<double>("elapsed");
     const auto fraction = strong.read<double>("fraction");
     const auto persisted = strong.read<double>("persisted");  // NaN past the end of loading
+    const auto both_ends = strong.read<double>("fraction_both_ends");
     // Clusters: the strong state is the particle pair's, by its total normal force (the paper's
     // rule; gt-journal's /summary@strong_by_pair), counted among the touching pairs.
     const bool by_pair = journal->root().open_group("summary").integer_attribute("strong_by_pair") != 0;
+    // Older journal files (schema version < 3) cannot reach here: the reader checks the version.
+    const double sample_interval = strong.real_attribute("sample_interval");
+    const std::string looks = sample_interval > 0.0
+                                  ? "at looks every Δε11 = " + format_number(sample_interval, 3) + " (gt-journal strong_sample_interval)"
+                                  : "at every crossing the loading journalled";
     Table t{std::string(by_pair ? "Strong particle pairs (total normal force of the pair above the mean pair total)"
                                 : "Strong contacts") +
                 " at −ε11 = " + format_percent(reference, 3) + ": " +
                 format_count(strong.integer_attribute("strong_at_reference")) + " of " +
                 format_count(strong.integer_attribute("alive_at_reference")) +
                 (by_pair ? " touching pairs" : " touching") + " (paper: reference −ε11 = " +
-                format_percent(pv("fig8.reference_strain").value, 3) + ")",
-            {"elapsed Δε11", "ours: persistently strong", "ours: fraction", "paper: spheres (text)"},
+                format_percent(pv("fig8.reference_strain").value, 3) + "); persistence judged " + looks,
+            {"elapsed Δε11", "ours: persistently strong", "ours: fraction",
+             "ours: strong at both ends only (fraction)", "paper: spheres (text)"},
             {},
-            {false, false, false, true},
+            {false, false, false, false, true},
             ""};
     for (std::size_t k = 0; k < elapsed.size(); ++k) {
       std::string paper = "—";
       if (std::abs(elapsed[k] - 0.01) < 1e-12) paper = format_percent(pv("fig8.fraction_at_0.01.spheres").value, 3);
       if (std::abs(elapsed[k] - 0.1) < 1e-12) paper = format_percent(pv("fig8.fraction_at_0.1.spheres").value, 3);
       const std::string kept = std::isfinite(persisted[k]) ? format_count(std::llround(persisted[k])) : "— (past the end)";
-      t.rows.push_back({format_number(elapsed[k], 3), kept, format_percent(fraction[k], 3), paper});
+      t.rows.push_back(
+          {format_number(elapsed[k], 3), kept, format_percent(fraction[k], 3), format_percent(both_ends[k], 3), paper});
     }
     const bool spheres = shape_kind() != "clusters";
     for (double at : {0.01, 0.1}) {
@@ -987,12 +995,14 @@ class Builder {
       const bool listed = std::any_of(elapsed.begin(), elapsed.end(), [&](double e) { return std::abs(e - at) < 1e-12; });
       if (listed) continue;
       t.rows.push_back({format_number(at, 3) + " (interpolated in log Δε)", "—",
-                        format_percent(interpolate_log(elapsed, fraction, at), 3), format_percent(pv(id).value, 3)});
+                        format_percent(interpolate_log(elapsed, fraction, at), 3),
+                        format_percent(interpolate_log(elapsed, both_ends, at), 3), format_percent(pv(id).value, 3)});
     }
     s.blocks.emplace_back(std::move(t));
     FigureSpec f{"fig8_strong_persistence", "Fig. 8 counterpart: persistently strong contacts", "elapsed strain Δε11",
                  "fraction still strong", "elapsed_strain", "fraction", true, false, {}};
     f.series.push_back({journal->name(), elapsed, fraction, PlotSeries::Style::linespoints});
+    f.series.push_back({journal->name() + ", strong at both ends only", elapsed, both_ends, PlotSeries::Style::linespoints});
     f.series.push_back({"paper, spheres (text)",
                         {0.01, 0.1},
                         {pv("fig8.fraction_at_0.01.spheres").value, pv("fig8.fraction_at_0.1.spheres").value},
