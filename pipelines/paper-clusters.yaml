@@ -13,8 +13,10 @@
 # makes a packing denser, and a 300-cluster scene at mu 0.6 settles at 0.693, already below
 # the paper's (bench/results/2026-12-16-clusters.md): the compaction therefore runs at the law's
 # friction with no target, and the report sets the void ratio it reaches beside the paper's.
-# A cluster costs about 5.6 spheres per step and needs a 0.6x step (its satellites are
-# 0.6 r): about 9x the sphere study's time, some 20-25 h on 2 cores; every long stage
+# On the jammed paper states a cluster-step costs 2.4x a sphere-step on 2 threads (2.9x on
+# one) and the step is 0.6x as long (its satellites are 0.6 r): measured on 2 cores, the
+# compaction took 29 min and the loading runs at about 240 steps/s, some 8.4 h for its
+# 7.2e6 steps (bench/results/2026-12-17-paper-clusters-partial.md); every long stage
 # checkpoints, so run the same command again to resume.
 pipeline: paper-clusters
 run_dir: runs/paper-clusters
