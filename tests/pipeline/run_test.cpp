@@ -172,7 +172,7 @@ TEST(Run, PrintedCommandLineRerunsTheStageByHand) {
   std::getline(std::istringstream(result.output.substr(result.output.find('\n', first) + 1)) >> std::ws, command);
   EXPECT_NE(command.find(" -i seed.txt -o run/a/a.txt --params run/a/params.yaml --log-file run/a/stage.log --fingerprint "),
             std::string::npos) << command;
-  EXPECT_EQ(chain.box.read("run/a/params.yaml"), "fail: false\nmarker_dir: \"\"\nside_file: \"\"\nsleep_ms: 0\nvalue: 1.0\n");
+  EXPECT_EQ(chain.box.read("run/a/params.yaml"), "await_ms: 0\nawait_starts: 0\nfail: false\nmarker_dir: \"\"\nside_file: \"\"\nsleep_ms: 0\nvalue: 1.0\n");
   const std::string expected = chain.box.read("run/a/a.txt");
   std::filesystem::remove(chain.box.path("run/a/a.txt"));
   ASSERT_EQ(std::system(("cd '" + chain.box.dir().string() + "' && " + command).c_str()), 0) << command;
@@ -266,10 +266,14 @@ TEST(Run, SecondDriverOnTheSameRunDirIsRefused) {
 }
 
 /// Two independent stages x and y, each sleeping; returns whether their runs overlapped.
-bool independent_stages_overlap(const std::string& jobs) {
+// Each stage waits for both start markers (at most await_ms): under -j2 they then overlap
+// however slowly a loaded machine starts the second (a fixed 300 ms sleep did not, under
+// load); under -j1 the first waits out its await_ms alone and ends before the second starts.
+bool independent_stages_overlap(const std::string& jobs, int await_ms) {
   Sandbox box;
   std::filesystem::create_directories(box.path("markers"));
-  const std::string params = "    params: {sleep_ms: 300, marker_dir: " + box.path("markers").string() + "}\n";
+  const std::string params = "    params: {sleep_ms: 50, await_starts: 2, await_ms: " + std::to_string(await_ms) +
+                             ", marker_dir: " + box.path("markers").string() + "}\n";
   box.write("manifest.yaml", "pipeline: p\nrun_dir: run\nstages:\n"
                              "  x:\n    program: gt-fake-stage\n    outputs: [x.txt]\n" + params +
                              "  y:\n    program: gt-fake-stage\n    outputs: [y.txt]\n" + params);
@@ -281,8 +285,8 @@ bool independent_stages_overlap(const std::string& jobs) {
 }
 
 TEST(Run, JobsRunIndependentStagesConcurrently) {
-  EXPECT_TRUE(independent_stages_overlap("2"));
-  EXPECT_FALSE(independent_stages_overlap("1"));
+  EXPECT_TRUE(independent_stages_overlap("2", 60000));
+  EXPECT_FALSE(independent_stages_overlap("1", 500));
 }
 
 TEST(Run, SweepExpandsIntoParallelBranches) {
@@ -292,7 +296,8 @@ TEST(Run, SweepExpandsIntoParallelBranches) {
                   "pipeline: s\nrun_dir: run\nstages:\n"
                   "  a:\n    program: gt-fake-stage\n    inputs: [file:seed.txt]\n    outputs: [a.txt]\n"
                   "  b:\n    program: gt-fake-stage\n    inputs: [a]\n    outputs: [b.txt]\n"
-                  "    params: {sleep_ms: 300, marker_dir: " + markers + "}\n    sweep: {value: [0.1, 0.3]}\n"
+                  "    params: {sleep_ms: 50, await_starts: 2, await_ms: 60000, marker_dir: " + markers +
+                  "}\n    sweep: {value: [0.1, 0.3]}\n"
                   "  c:\n    program: gt-fake-stage\n    inputs: [b]\n    outputs: [c.txt]\n"
                   "    sweep: {fail: [false], value: [7, 8]}\n");
   // `value` is swept by both b and c, so branch names qualify it with the stage.

@@ -150,9 +150,22 @@ void Simulation::refresh_derived() {
   update_pair_constants();
 }
 
+void Simulation::refresh_second_terms() {
+  const ContactStore& s = sys_.contacts;
+  second_slot_.resize(s.size());
+  second_terms_.resize(s.size());
+  for (std::size_t k = 0; k < s.second_pairs.size(); ++k) {
+    const auto pr = static_cast<std::size_t>(s.second_pairs[k]);
+    second_slot_[pr] = static_cast<std::int32_t>(k);
+    second_terms_[k] = {s.force[pr], s.torque_second[pr], s.normal_stiffness[pr]};
+  }
+  second_terms_valid_ = true;
+}
+
 void Simulation::update_pair_constants() {
   const ContactStore& s = sys_.contacts;
   const Particles& p = sys_.particles;
+  second_terms_valid_ = false;  // a new pair list or new rows
   pair_constants_.resize(s.size());
   for (std::size_t pr = 0; pr < s.size(); ++pr) {
     auto i = static_cast<std::size_t>(s.first[pr]);
@@ -483,6 +496,15 @@ void Simulation::force_loop(double increment_dt) {
   // One thread on spheres: the chunks run in order, so each body receives its pairs' terms in
   // pair order, which is the order the gather sums them in (gather_kick); it then skips its sums.
   scattered_ = threads_ == 1 && !clusters_;
+  // The gather's copy of the second-row terms (a scattered step needs none; it is rebuilt
+  // from the store the next time it is needed).
+  if (scattered_) {
+    second_terms_valid_ = false;
+  } else if (!second_terms_valid_) {
+    refresh_second_terms();
+  }
+  const std::int32_t* second_slot = scattered_ ? nullptr : second_slot_.data();
+  detail::SecondTerms* second_terms = scattered_ ? nullptr : second_terms_.data();
   Vec3* body_force = nullptr;
   Vec3* body_torque = nullptr;
   double* body_stiffness = nullptr;
@@ -549,6 +571,7 @@ void Simulation::force_loop(double increment_dt) {
           torque_first[pr].setZero();
           torque_second[pr].setZero();
           normal_stiffness[pr] = 0.0;
+          if (second_terms != nullptr) second_terms[second_slot[pr]] = {Vec3::Zero(), Vec3::Zero(), 0.0};
           flags[pr] = 0;
         }
         overlap[pr] = 0.0;
@@ -666,6 +689,7 @@ void Simulation::force_loop(double increment_dt) {
         const double fn = simd::lane(out.normal_force, q);
         normal_force[a] = fn;
         normal_stiffness[a] = simd::lane(out.normal_stiffness, q);
+        if (second_terms != nullptr) second_terms[second_slot[a]] = {force[a], torque_second[a], normal_stiffness[a]};
         if (body_force != nullptr) {
           const std::int32_t i = first[a];
           const std::int32_t j = second[a];
@@ -768,10 +792,10 @@ void Simulation::gather_kick(double half_dt) {
   const double* ii = inverse_inertia_.data();
   const std::int32_t* first_begin = s.first_begin.data();
   const std::int32_t* second_begin = s.second_begin.data();
-  const std::int32_t* second_pairs = s.second_pairs.data();
+  if (!scattered_ && !second_terms_valid_) refresh_second_terms();  // the force loop keeps them otherwise
+  const detail::SecondTerms* second_terms = second_terms_.data();
   const Vec3* force = s.force.data();
   const Vec3* torque_first = s.torque_first.data();
-  const Vec3* torque_second = s.torque_second.data();
   const double* kn = s.normal_stiffness.data();
   const bool local = alpha > 0.0 || !options_.lean;
   const bool body_damping = body_damping_ratio_ > 0.0 || !options_.lean;
@@ -801,14 +825,14 @@ void Simulation::gather_kick(double half_dt) {
         // In pair order, as the force loop scatters on one thread: the pairs where b is second
         // (their first is smaller, so they are listed earlier), then those where it is first.
         for (std::int32_t k = second_begin[b]; k < second_begin[b + 1]; ++k) {
-          const std::int32_t pr = second_pairs[k];
-          if (body_damping) stiffness += kn[pr];
-          fx += force[pr].x();
-          fy += force[pr].y();
-          fz += force[pr].z();
-          tx += torque_second[pr].x();
-          ty += torque_second[pr].y();
-          tz += torque_second[pr].z();
+          const detail::SecondTerms& term = second_terms[k];
+          if (body_damping) stiffness += term.stiffness;
+          fx += term.force.x();
+          fy += term.force.y();
+          fz += term.force.z();
+          tx += term.torque.x();
+          ty += term.torque.y();
+          tz += term.torque.z();
         }
         for (std::int32_t k = first_begin[b]; k < first_begin[b + 1]; ++k) {
           if (body_damping) stiffness += kn[k];
@@ -959,10 +983,10 @@ void Simulation::gather_kick_clusters(double half_dt) {
   const double alpha = options_.local_damping;
   const std::int32_t* first_begin = s.first_begin.data();
   const std::int32_t* second_begin = s.second_begin.data();
-  const std::int32_t* second_pairs = s.second_pairs.data();
+  if (!scattered_ && !second_terms_valid_) refresh_second_terms();  // the force loop keeps them otherwise
+  const detail::SecondTerms* second_terms = second_terms_.data();
   const Vec3* force = s.force.data();
   const Vec3* torque_first = s.torque_first.data();
-  const Vec3* torque_second = s.torque_second.data();
   const double* kn = s.normal_stiffness.data();
   const bool local = alpha > 0.0 || !options_.lean;
   const bool body_damping = body_damping_ratio_ > 0.0 || !options_.lean;
@@ -993,10 +1017,10 @@ void Simulation::gather_kick_clusters(double half_dt) {
           tm = add3(tm, torque_first[k]);
         }
         for (std::int32_t k = second_begin[m]; k < second_begin[m + 1]; ++k) {
-          const std::int32_t pr = second_pairs[k];
-          if (body_damping) stiffness += kn[pr];
-          fm = add3(fm, force[pr]);
-          tm = add3(tm, torque_second[pr]);
+          const detail::SecondTerms& term = second_terms[k];
+          if (body_damping) stiffness += term.stiffness;
+          fm = add3(fm, term.force);
+          tm = add3(tm, term.torque);
         }
         const Vec3& arm = member_arm_[static_cast<std::size_t>(m)];
         fb = add3(fb, fm);

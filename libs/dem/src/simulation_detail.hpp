@@ -24,6 +24,14 @@ struct PairConstants {
   double inverse_min_radius;  ///< 1 / min(r1, r2), 1/m (overlap ratio for blow-up detection)
 };
 
+/// A pair's terms on its second row, stored in the gather's order (slot k of second_pairs),
+/// so the gather reads them in sequence instead of through the pair index.
+struct SecondTerms {
+  geom::Vec3 force;      ///< force on the second row, N
+  geom::Vec3 torque;     ///< torque on the second row, N m
+  double stiffness;      ///< the pair's k_n, N/m
+};
+
 /// Partial sums of the force loop over one chunk of pairs.
 struct PairChunk {
   geom::Mat3 contact_sum;          ///< sum l (x) f, N m

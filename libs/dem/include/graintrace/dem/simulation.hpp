@@ -19,6 +19,7 @@ namespace detail {
 struct PairChunk;
 struct BodyChunk;
 struct PairConstants;
+struct SecondTerms;
 struct CheckpointAccess;  ///< capture / restore (checkpoint.hpp)
 }  // namespace detail
 
@@ -210,6 +211,15 @@ class Simulation {
   /// bodies as it goes (in pair order, the gather's order), so the gather pass has no sums to do.
   bool scattered_ = false;
   std::vector<double> body_stiffness_;  ///< sum of the bodies' contact k_n when scattered_, N/m
+
+  /// The second-row terms in gather order (second_pairs' slots), written by the force loop
+  /// beside the per-pair arrays: the gather then reads them in sequence (a listed pair's
+  /// second row lies anywhere, and reading through the pair index waited on memory). Rebuilt
+  /// from the contact store when invalid (a new pair list, restored rows, a scattered step).
+  std::vector<std::int32_t> second_slot_;            ///< per listed pair: its slot in second_pairs
+  std::vector<detail::SecondTerms> second_terms_;    ///< per slot
+  bool second_terms_valid_ = false;
+  void refresh_second_terms();
 
   std::vector<detail::PairConstants> pair_constants_;  ///< per listed pair, refreshed at each build
   std::vector<detail::PairChunk> pair_chunks_;  ///< per-chunk partial sums of the force loop
