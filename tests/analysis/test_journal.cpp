@@ -182,20 +182,28 @@ TEST(Journal, StrongPersistenceCrafted) {
   EXPECT_FALSE(sp.persisted[5].has_value());
 }
 
+// Three contacts strong from the start; (1,2) weak over [0.012, 0.014), (3,4) parted at 0.013
+// and strong again from 0.017, (5,6) weak from 0.018. Loading ends at 0.03.
+namespace {
+struct ReturnsJournal {
+  std::vector<JournalEvent> initial = {ev(0, 0, C, 1, 2), ev(0, 0, C, 3, 4), ev(0, 0, C, 5, 6),
+                                       ev(0, 0, S, 1, 2), ev(0, 0, S, 3, 4), ev(0, 0, S, 5, 6)};
+  std::vector<JournalEvent> events = {
+      ev(12, 0.012, W, 1, 2), ev(13, 0.013, X, 3, 4), ev(14, 0.014, S, 1, 2),
+      ev(16, 0.016, C, 3, 4), ev(17, 0.017, S, 3, 4), ev(18, 0.018, W, 5, 6)};
+};
+}  // namespace
+
 // Strong at both ends (journal.hpp `strong_at_both_ends`), counted by hand: of the three
 // strong at the reference 0.01, (1,2) is weak over [0.012, 0.014], (3,4) parts at 0.013 and
 // re-forms strong at 0.016–0.017, (5,6) turns weak at 0.018 (on a horizon: the state there is
 // the one after the events at it). The elapsed strains are given out of order on purpose.
 // Exact counts.
 TEST(Journal, StrongAtBothEndsCountsReturnsToStrong) {
-  std::vector<JournalEvent> initial = {ev(0, 0, C, 1, 2), ev(0, 0, C, 3, 4), ev(0, 0, C, 5, 6),
-                                       ev(0, 0, S, 1, 2), ev(0, 0, S, 3, 4), ev(0, 0, S, 5, 6)};
-  std::vector<JournalEvent> events = {
-      ev(12, 0.012, W, 1, 2), ev(13, 0.013, X, 3, 4), ev(14, 0.014, S, 1, 2),
-      ev(16, 0.016, C, 3, 4), ev(17, 0.017, S, 3, 4), ev(18, 0.018, W, 5, 6)};
+  const ReturnsJournal j;
   ga::JournalOptions o;
   o.strong_elapsed = {0.008, 0.001, 0.05, 0.005, 0.01};
-  const auto r = ga::analyse_journal(o, 0.0, initial, events, -0.03);
+  const auto r = ga::analyse_journal(o, 0.0, j.initial, j.events, -0.03);
   const auto& sp = r.strong;
   ASSERT_EQ(sp.strong_at_reference, 3u);
   ASSERT_EQ(sp.strong_at_both_ends.size(), 5u);
@@ -215,20 +223,16 @@ TEST(Journal, StrongAtBothEndsCountsReturnsToStrong) {
 }
 
 // Sampled persistence (strong_sample_interval h = 0.004: looks at 0.014, 0.018, ... and, for
-// each horizon's own count, at the horizon), the journal of the test above. (1,2) is weak only over [0.012,
-// 0.014), between looks: persistent throughout. (3,4) is parted at the look 0.014: lost
+// each horizon's own count, at the horizon), on ReturnsJournal. (1,2) is weak only over
+// [0.012, 0.014), between looks: persistent throughout. (3,4) is parted at the look 0.014: lost
 // there. (5,6) is weak from 0.018, a look: lost there. Exact counts, by hand:
 // horizons 0.011 | 0.015 | 0.018 | 0.02 -> 3 | 2 | 1 | 1.
 TEST(Journal, SampledPersistenceLooksOnlyAtTheSamples) {
-  std::vector<JournalEvent> initial = {ev(0, 0, C, 1, 2), ev(0, 0, C, 3, 4), ev(0, 0, C, 5, 6),
-                                       ev(0, 0, S, 1, 2), ev(0, 0, S, 3, 4), ev(0, 0, S, 5, 6)};
-  std::vector<JournalEvent> events = {
-      ev(12, 0.012, W, 1, 2), ev(13, 0.013, X, 3, 4), ev(14, 0.014, S, 1, 2),
-      ev(16, 0.016, C, 3, 4), ev(17, 0.017, S, 3, 4), ev(18, 0.018, W, 5, 6)};
+  const ReturnsJournal j;
   ga::JournalOptions o;
   o.strong_elapsed = {0.001, 0.005, 0.008, 0.01};
   o.strong_sample_interval = 0.004;
-  auto r = ga::analyse_journal(o, 0.0, initial, events, -0.03);
+  auto r = ga::analyse_journal(o, 0.0, j.initial, j.events, -0.03);
   EXPECT_EQ(r.strong.sample_interval, 0.004);
   const std::vector<std::size_t> sampled = {3, 2, 1, 1};
   for (std::size_t k = 0; k < sampled.size(); ++k) {
@@ -237,13 +241,13 @@ TEST(Journal, SampledPersistenceLooksOnlyAtTheSamples) {
   }
   // (1,2) weak across the look at 0.014 (h = 0.002: looks 0.012, 0.014, ...): lost at 0.012.
   o.strong_sample_interval = 0.002;
-  r = ga::analyse_journal(o, 0.0, initial, events, -0.03);
+  r = ga::analyse_journal(o, 0.0, j.initial, j.events, -0.03);
   EXPECT_EQ(*r.strong.persisted[0], 3u);  // 0.011: no look yet but the horizon, all strong
   EXPECT_EQ(*r.strong.persisted[1], 1u);  // 0.015: (1,2) lost at 0.012, (3,4) at 0.014
   EXPECT_EQ(*r.strong.persisted[2], 0u);  // 0.018: (5,6) lost at 0.018
   // A sample interval beyond every horizon looks only at the two ends.
   o.strong_sample_interval = 1.0;
-  r = ga::analyse_journal(o, 0.0, initial, events, -0.03);
+  r = ga::analyse_journal(o, 0.0, j.initial, j.events, -0.03);
   for (std::size_t k = 0; k < sampled.size(); ++k)
     EXPECT_EQ(*r.strong.persisted[k], *r.strong.strong_at_both_ends[k]) << k;
 }
