@@ -2,6 +2,7 @@
 // from a triax file's contact journal (paper, Table 2 and Fig. 8) -> journal.h5.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "graintrace/analysis_io/journal_stage.hpp"
@@ -57,6 +58,15 @@ int main(int argc, char** argv) {
     o.strong_reference_strain = p.real("strong_reference_strain");
     o.strong_elapsed = p.real_list("strong_elapsed");
     o.strong_sample_interval = p.real("strong_sample_interval");
+    if (o.strong_sample_interval > 0 && !o.strong_elapsed.empty()) {
+      // Each look visits every member of the strong set: beyond a million looks, a typo (1e-9
+      // for 1e-4) would run for hours. 0 already means every journalled crossing.
+      const double longest = *std::max_element(o.strong_elapsed.begin(), o.strong_elapsed.end());
+      if (longest / o.strong_sample_interval > 1e6)
+        throw bad_input(fmt::format("key 'strong_sample_interval': {:g} gives more than 1e6 looks over "
+                                    "strong_elapsed; use 0 for every journalled crossing",
+                                    o.strong_sample_interval));
+    }
     o.longevity_histogram_min = p.real("longevity_histogram_min");
     o.longevity_histogram_max = p.real("longevity_histogram_max");
     if (o.rate_edges.empty() && !(o.rate_interval > 0)) throw bad_input("key 'rate_interval': must be positive");

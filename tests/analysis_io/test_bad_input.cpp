@@ -44,6 +44,17 @@ TEST(AnalysisBadInput, MissingJournalKind) {
   expect_refused("gt-journal -i no_kind.h5", {"no_kind.h5", "/journal/kind", "missing"});
 }
 
+// A look interval that would need more than a million looks (1e-9 of strain over the default
+// elapsed strains up to 0.3), and a negative one, are refused before any reading.
+TEST(AnalysisBadInput, JournalSampleIntervalOutOfReach) {
+  graintrace::fixture::TriaxFixture f;
+  f.initial = {{0, 1}};
+  f.events = {{10, -0.001, 1, 0, 1}};
+  graintrace::fixture::write_triax(scratch("looks.h5"), f);
+  expect_refused("gt-journal -i looks.h5 --set strong_sample_interval=1e-9", {"strong_sample_interval", "1e-09"});
+  expect_refused("gt-journal -i looks.h5 --set strong_sample_interval=-0.001", {"strong_sample_interval"});
+}
+
 TEST(AnalysisBadInput, MissingSnapshotDataset) {
   graintrace::fixture::TriaxFixture f;
   graintrace::fixture::FixtureSnapshot s;
