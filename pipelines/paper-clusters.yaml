@@ -15,7 +15,7 @@
 # friction with no target, and the report sets the void ratio it reaches beside the paper's.
 # On the jammed paper states a cluster-step costs 2.4x a sphere-step on 2 threads (2.9x on
 # one) and the step is 0.6x as long (its satellites are 0.6 r): measured on 2 cores, the
-# compaction took 29 min and the loading runs at about 240 steps/s, some 8.4 h for its
+# compaction took 29 min and the loading runs at about 257 steps/s, some 7.8 h for its
 # 7.2e6 steps (bench/results/2026-12-17-paper-clusters-partial.md); every long stage
 # checkpoints, so run the same command again to resume.
 pipeline: paper-clusters
