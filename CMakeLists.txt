@@ -30,6 +30,10 @@ add_library(graintrace_warnings INTERFACE)
 target_compile_options(graintrace_warnings INTERFACE -Wall -Wextra -Wpedantic)
 # Same bits in every SIMD width (core/simd.hpp): never fuse a multiply and an add.
 add_compile_options(-ffp-contract=off)
+# sqrt and friends need not set errno (nothing reads it): the compiler may then inline them
+# as single instructions and share repeated ones. Results are the same bits (IEEE sqrt is
+# correctly rounded either way).
+add_compile_options(-fno-math-errno)
 
 include(cmake/version.cmake)
 

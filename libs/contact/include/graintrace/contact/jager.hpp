@@ -133,8 +133,10 @@ struct JagerModel {
   };
   /// Weights of int_a^b (1, s, s^2) zeta^-1/2 dzeta with s = (zeta - a)/(b - a): j0, w1, w2.
   static void segment_weights(double a, double b, double& j0, double& w1, double& w2) {
-    const double sa = std::sqrt(a);
-    const double sb = std::sqrt(b);
+    segment_weights(a, b, std::sqrt(a), std::sqrt(b), j0, w1, w2);
+  }
+  /// The same, given sa = sqrt(a) and sb = sqrt(b) (a stack's consecutive segments share them).
+  static void segment_weights(double a, double b, double sa, double sb, double& j0, double& w1, double& w2) {
     const double d = sb + sa > 0.0 ? (b - a) / (sb + sa) : 0.0;  // sqrt(b) - sqrt(a)
     j0 = 2.0 * d;
     const double den = d + 2.0 * sa;
@@ -150,8 +152,12 @@ struct JagerModel {
     }
   }
   [[nodiscard]] static Segment segment(double a, double b, const double pa[2], const double pb[2]) {
+    return segment(a, b, std::sqrt(a), std::sqrt(b), pa, pb);
+  }
+  [[nodiscard]] static Segment segment(double a, double b, double sa, double sb, const double pa[2],
+                                       const double pb[2]) {
     double j0 = 0.0, w1 = 0.0, w2 = 0.0;
-    segment_weights(a, b, j0, w1, w2);
+    segment_weights(a, b, sa, sb, j0, w1, w2);
     const double dx = pb[0] - pa[0];
     const double dy = pb[1] - pa[1];
     Segment s;
@@ -203,42 +209,56 @@ struct JagerModel {
     }
     /// Recompute the integrals of legs [from, size) from their predecessors.
     void integrate_from(int from) {
-      for (int k = std::max(from, 1); k < size; ++k) {
+      const int first = std::max(from, 1);
+      double root_a = first < size ? std::sqrt(depth(first - 1)) : 0.0;
+      for (int k = first; k < size; ++k) {
         const double pa[2] = {px(k - 1), py(k - 1)};
         const double pb[2] = {px(k), py(k)};
-        const Segment s = segment(depth(k - 1), depth(k), pa, pb);
+        const double root_b = std::sqrt(depth(k));
+        const Segment s = segment(depth(k - 1), depth(k), root_a, root_b, pa, pb);
+        root_a = root_b;
         h.leg_integral[2 * k] = h.leg_integral[2 * (k - 1)] + s.i1[0];
         h.leg_integral[2 * k + 1] = h.leg_integral[2 * (k - 1) + 1] + s.i1[1];
         h.leg_integral_square[k] = h.leg_integral_square[k - 1] + s.i2;
       }
       if (from <= 0 && size > 0) h.leg_integral[0] = h.leg_integral[1] = h.leg_integral_square[0] = 0.0;
     }
-    /// |Phi_k - line(Phi_{k-1} -> next)| at zeta_k (m): what dropping breakpoint k moves Phi by,
-    /// `next` being the breakpoint (depth, p).
-    [[nodiscard]] double deviation(int k, double next_depth, double next_x, double next_y) const {
+    /// What dropping breakpoint k moves Phi by, |Phi_k - line(Phi_{k-1} -> next)| at zeta_k,
+    /// as the fraction num / den of its square with num = |E|^2, den = span^2 (E: that
+    /// deviation times span = next_depth - zeta_{k-1}), so that candidates compare by
+    /// multiplication, without a division or a root. `next` is the breakpoint (depth, p).
+    struct Deviation {
+      double num;
+      double den;
+      [[nodiscard]] bool below(const Deviation& o) const { return num * o.den < o.num * den; }
+    };
+    [[nodiscard]] Deviation deviation(int k, double next_depth, double next_x, double next_y) const {
       const double span = next_depth - depth(k - 1);
-      if (!(span > 0.0)) return 0.0;
-      const double t = (depth(k) - depth(k - 1)) / span;
-      const double ex = px(k) - (px(k - 1) + t * (next_x - px(k - 1)));
-      const double ey = py(k) - (py(k - 1) + t * (next_y - py(k - 1)));
-      return std::sqrt(ex * ex + ey * ey);
+      if (!(span > 0.0)) return {0.0, 1.0};
+      const double rise = depth(k) - depth(k - 1);
+      const double ex = (px(k) - px(k - 1)) * span - rise * (next_x - px(k - 1));
+      const double ey = (py(k) - py(k - 1)) * span - rise * (next_y - py(k - 1));
+      return {ex * ex + ey * ey, span * span};
     }
-    /// |slope(k-1 -> k) - slope(k -> next)| / (mu kappa): how far leg k bends the profile,
-    /// `next` being the breakpoint (depth, p).
-    [[nodiscard]] double bend(int k, double next_depth, const double p[2], double mu_kappa) const {
+    /// Whether leg k bends the profile by at most `tolerance` x mu kappa:
+    /// |slope(k-1 -> k) - slope(k -> next)| <= tolerance mu kappa, written as
+    /// |(Phi_k - Phi_{k-1}) d2 - (p - Phi_k) d1|^2 <= (tolerance mu kappa d1 d2)^2 (no division,
+    /// no root), `next` being the breakpoint (depth, p).
+    [[nodiscard]] bool straight(int k, double next_depth, const double p[2], double mu_kappa, double tolerance) const {
       const double d1 = depth(k) - depth(k - 1);
       const double d2 = next_depth - depth(k);
-      if (!(d1 > 0.0) || !(d2 > 0.0) || !(mu_kappa > 0.0)) return k_unbounded;
-      const double gx = (px(k) - px(k - 1)) / d1 - (p[0] - px(k)) / d2;
-      const double gy = (py(k) - py(k - 1)) / d1 - (p[1] - py(k)) / d2;
-      return std::sqrt(gx * gx + gy * gy) / mu_kappa;
+      if (!(d1 > 0.0) || !(d2 > 0.0) || !(mu_kappa > 0.0)) return false;
+      const double gx = (px(k) - px(k - 1)) * d2 - (p[0] - px(k)) * d1;
+      const double gy = (py(k) - py(k - 1)) * d2 - (p[1] - py(k)) * d1;
+      const double limit = tolerance * mu_kappa * d1 * d2;
+      return gx * gx + gy * gy <= limit * limit;
     }
     /// Push breakpoint (depth, p): the top breakpoint is dropped when the new leg continues the
     /// top leg's slope within tolerance (x mu kappa); when the budget is full, the interior
     /// breakpoint whose removal moves Phi least is dropped first (the new breakpoint being the
     /// successor of the top one), so the record's k_max_legs slots always suffice.
     void push(double new_depth, const double p[2], const Constants& c) {
-      if (size >= 2 && bend(size - 1, new_depth, p, c.mu_kappa) <= c.merge_tolerance) --size;
+      if (size >= 2 && straight(size - 1, new_depth, p, c.mu_kappa, c.merge_tolerance)) --size;
       int from = size;
       if (size + 1 > c.max_legs) {
         auto next_of = [&](int k, double& d, double& x, double& y) {
@@ -251,11 +271,11 @@ struct JagerModel {
         double d = 0.0, x = 0.0, y = 0.0;
         next_of(1, d, x, y);
         int best = 1;
-        double best_deviation = deviation(1, d, x, y);
+        Deviation best_deviation = deviation(1, d, x, y);
         for (int k = 2; k < size; ++k) {
           next_of(k, d, x, y);
-          const double dk = deviation(k, d, x, y);
-          if (dk < best_deviation) {
+          const Deviation dk = deviation(k, d, x, y);
+          if (dk.below(best_deviation)) {
             best_deviation = dk;
             best = k;
           }
@@ -379,11 +399,24 @@ struct JagerModel {
     const double du[2] = {dot(vt, e1) * k.time_step, dot(vt, e2) * k.time_step};
     double s[2] = {s_old[0] + du[0], s_old[1] + du[1]};
 
-    // 1. The old apex becomes a breakpoint of the trial profile.
-    if (st.depth(st.size - 1) < delta_old) st.push(delta_old, s_old, c);
-    // 2. Breakpoints at or beyond the new overlap leave contact.
+    // 1. The old apex becomes a breakpoint of the trial profile (loading). It is the trial
+    //    profile's top, so it is the first that steps 2 and 3 would pop; it is pushed (merged
+    //    or evicting, as push does) only if it stays, and a step whose apex slips at once (the
+    //    rim of a partial slip, most steps of a sheared contact) neither evicts a breakpoint
+    //    nor merges the top one on its account.
     Leg popped{};
     bool any_popped = false;
+    if (st.depth(st.size - 1) < delta_old) {
+      const double x = s[0] - s_old[0], y = s[1] - s_old[1];
+      const double r = mk * (delta - delta_old);
+      if (delta_old >= delta || x * x + y * y > r * r) {
+        popped = Leg{delta_old, {s_old[0], s_old[1]}, {0.0, 0.0}, 0.0};
+        any_popped = true;
+      } else {
+        st.push(delta_old, s_old, c);
+      }
+    }
+    // 2. Breakpoints at or beyond the new overlap leave contact.
     while (st.size > 1 && st.depth(st.size - 1) >= delta) {
       popped = st.top();
       st.resize(st.size - 1);
@@ -432,10 +465,10 @@ struct JagerModel {
 
     // 5. Force and energy from the integrals up to the apex.
     const Leg top = st.top();
-    const Segment last = segment(top.depth, delta, top.p, s);
+    const double root_delta = std::sqrt(delta);
+    const Segment last = segment(top.depth, delta, std::sqrt(top.depth), root_delta, top.p, s);
     const double i1[2] = {top.i1[0] + last.i1[0], top.i1[1] + last.i1[1]};
     const double i2 = top.i2 + last.i2;
-    const double root_delta = std::sqrt(delta);
     const double tx = -4.0 * c.effective_shear * sqrt_r * (2.0 * root_delta * s[0] - i1[0]);
     const double ty = -4.0 * c.effective_shear * sqrt_r * (2.0 * root_delta * s[1] - i1[1]);
     const double energy =
