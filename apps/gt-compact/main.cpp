@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
     dem::System& system = scene.system;
     stages::apply_contact_law(params, scene.law, context.inputs.front().string(), system);
     stages::seed_contacts(system, scene.contacts, scene.law);
-    dem::Simulation simulation(system, stages::simulation_options(params, context.threads));
+    dem::Simulation simulation(system, stages::simulation_options(params, context.threads, context.adapt_threads));
     spdlog::info("{} particles, {}, dt {:.4g} s ({:.3g} of the critical step), {} thread(s)",
                  system.particles.size(), contact::describe_law(system.law), simulation.time_step(),
                  simulation.time_step() / simulation.critical_time_step(), simulation.threads());

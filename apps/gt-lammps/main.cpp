@@ -370,7 +370,7 @@ int main(int argc, char** argv) {
       spdlog::warn("{}: the input's tangential forces (largest {:.3g} N) are not carried into LAMMPS: its contacts "
                    "start with no tangential history",
                    input, dropped);
-    const dem::SimulationOptions options = stages::simulation_options(params, context.threads);
+    const dem::SimulationOptions options = stages::simulation_options(params, context.threads, context.adapt_threads);
     dem::Simulation simulation(system, options);
     simulation.refresh();
     const double dt = simulation.time_step();

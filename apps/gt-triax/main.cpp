@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
     stages::apply_contact_law(params, scene.law, context.inputs.front().string(), system);
     stages::seed_contacts(system, scene.contacts, scene.law);
     const geom::Mat3 reference = system.cell.lattice();  // strains count from the start of this loading
-    dem::SimulationOptions simulation_options = stages::simulation_options(params, context.threads);
+    dem::SimulationOptions simulation_options = stages::simulation_options(params, context.threads, context.adapt_threads);
     simulation_options.strong_events = record_crossings;
     dem::Simulation simulation(system, simulation_options);
     simulation.refresh();

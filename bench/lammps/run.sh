@@ -110,7 +110,9 @@ if [[ ${1:-} == triax ]]; then
       best[l$ranks]=$(max "${best[l$ranks]}" "$this")
       load=$(cut -d' ' -f1-3 /proc/loadavg)
       rm -f "$work/triax.h5"
-      wall=$(whole "$build/bin/gt-triax" --threads "$ranks" -i "$state" -o "$work/triax.h5" --set contact_override=true \
+      # --fixed-threads: every step on the threads asked for (the thread governor would put some
+      # steps on one, which is not the scaling this measures).
+      wall=$(whole "$build/bin/gt-triax" --threads "$ranks" --fixed-threads -i "$state" -o "$work/triax.h5" --set contact_override=true \
                --set axial_strain_rate="$rate" --set final_strain="$strain" "${gt_damping[@]}" 2> "$work/gt.log")
       # "timing over N steps of C particles on T thread(s): ..."
       n=$(awk '/timing over/ {for (i = 1; i <= NF; ++i) if ($(i) == "over") print $(i + 1)}' "$work/gt.log")

@@ -99,13 +99,15 @@ int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void
   std::string output, params_file, log_level = "info", log_file, fingerprint;
   std::vector<std::string> overrides;
   int threads = 0;
-  bool describe = false, check = false, no_resume = false;
+  bool describe = false, check = false, no_resume = false, fixed_threads = false;
   cli.set_version_flag("--version", std::string(spec.name) + " " + version());
   if (spec.max_inputs > 0) cli.add_option("-i,--input,inputs", inputs, "input file(s), with -i or positional");
   if (spec.needs_output) cli.add_option("-o,--output", output, "output file (written atomically)");
   cli.add_option("--params", params_file, "YAML file of parameters");
   cli.add_option("--set", overrides, "override one parameter: key=value (repeatable)");
   cli.add_option("--threads", threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)")->check(CLI::NonNegativeNumber);
+  cli.add_flag("--fixed-threads", fixed_threads,
+               "run every step on all the threads (default: on all or on one, whichever is faster now; same results)");
   cli.add_option("--log-level", log_level, "trace, debug, info, warn, error or off");
   cli.add_option("--log-file", log_file, "also log to this file");
   cli.add_option("--fingerprint", fingerprint, "driver fingerprint to record in the output");
@@ -146,6 +148,7 @@ int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void
     if (check) return 0;
     if (threads > 0) omp_set_num_threads(threads);
     context.threads = omp_get_max_threads();
+    context.adapt_threads = !fixed_threads;
     spdlog::debug("OpenMP: {} thread(s), OMP_WAIT_POLICY={}", context.threads,
                   std::getenv("OMP_WAIT_POLICY") != nullptr ? std::getenv("OMP_WAIT_POLICY") : "(unset)");
     Provenance& prov = context.provenance;

@@ -54,6 +54,8 @@ Simulation::Simulation(System& system, SimulationOptions options) : sys_(system)
     }
   }
   threads_ = options_.threads > 0 ? options_.threads : omp_get_max_threads();
+  active_threads_ = threads_;
+  if (options_.adapt_threads && threads_ > 1) governor_.emplace(threads_);
 #if GRAINTRACE_SIMD_SSE2
   width_ = options_.vector_kernel ? std::min(2, model.max_lanes) : 1;
 #else
@@ -273,7 +275,10 @@ void Simulation::step(std::int64_t count) {
 template <class Model, bool Events>
 void Simulation::run(std::int64_t count) {
   for (std::int64_t k = 0; k < count; ++k) {
-    double t0 = omp_get_wtime();
+    if (governor_) active_threads_ = governor_->threads();
+    const double step_start = omp_get_wtime();
+    const std::int64_t rebuilds_before = rebuild_count_;
+    double t0 = step_start;
     if (controller_ != nullptr) {
       const ControlInput input{sys_.cell, stress(), bulk_stiffness(), sys_.time, sys_.step, dt_};
       sys_.cell.set_velocity_gradient(controller_->velocity_gradient(input));
@@ -310,6 +315,7 @@ void Simulation::run(std::int64_t count) {
     if constexpr (Events) {
       if (!events_.empty()) observer_->on_events(events_, event_threshold_);
     }
+    if (governor_) governor_->record(omp_get_wtime() - step_start, rebuild_count_ == rebuilds_before);
   }
 }
 
@@ -340,7 +346,7 @@ void Simulation::kick_drift(double dt) {
 
   const bool affine = !l.isZero(0.0);
 
-#pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
+#pragma omp parallel for schedule(static) num_threads(active_threads_) if (chunks > 1)
   for (std::size_t c = 0; c < chunks; ++c) {
     using namespace geom;
     detail::BodyChunk& acc = body_chunks_[c];
@@ -495,7 +501,7 @@ void Simulation::force_loop(double increment_dt) {
   const bool affine = !l.isZero(0.0);
   // One thread on spheres: the chunks run in order, so each body receives its pairs' terms in
   // pair order, which is the order the gather sums them in (gather_kick); it then skips its sums.
-  scattered_ = threads_ == 1 && !clusters_;
+  scattered_ = active_threads_ == 1 && !clusters_;
   // The gather's copy of the second-row terms (a scattered step needs none; it is rebuilt
   // from the store the next time it is needed).
   if (scattered_) {
@@ -518,7 +524,7 @@ void Simulation::force_loop(double increment_dt) {
     body_stiffness = body_stiffness_.data();
   }
 
-#pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
+#pragma omp parallel for schedule(static) num_threads(active_threads_) if (chunks > 1)
   for (std::size_t c = 0; c < chunks; ++c) {
     using namespace geom;
     detail::PairChunk& acc = pair_chunks_[c];
@@ -805,7 +811,7 @@ void Simulation::gather_kick(double half_dt) {
   const bool scattered = scattered_;
   const double* scattered_stiffness = body_stiffness_.data();
 
-#pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
+#pragma omp parallel for schedule(static) num_threads(active_threads_) if (chunks > 1)
   for (std::size_t c = 0; c < chunks; ++c) {
     using namespace geom;
     detail::BodyChunk& acc = body_chunks_[c];
@@ -917,7 +923,7 @@ void Simulation::kick_drift_clusters(double dt) {
   body_chunks_.resize(chunks);
   const bool affine = !l.isZero(0.0);
 
-#pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
+#pragma omp parallel for schedule(static) num_threads(active_threads_) if (chunks > 1)
   for (std::size_t c = 0; c < chunks; ++c) {
     using namespace geom;
     detail::BodyChunk& acc = body_chunks_[c];
@@ -994,7 +1000,7 @@ void Simulation::gather_kick_clusters(double half_dt) {
   double* rate = body_damping_rate_.data();
   const double two_beta = 2.0 * body_damping_ratio_;
 
-#pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
+#pragma omp parallel for schedule(static) num_threads(active_threads_) if (chunks > 1)
   for (std::size_t c = 0; c < chunks; ++c) {
     using namespace geom;
     detail::BodyChunk& acc = body_chunks_[c];

@@ -336,6 +336,14 @@ void log_timing(const dem::Simulation& simulation, std::size_t particles, std::i
                steps, particles, simulation.threads(),
                kernel > 0 ? static_cast<double>(steps) * static_cast<double>(particles) / wall_seconds : 0.0,
                simulation.rebuild_count());
+  if (const dem::ThreadGovernor* g = simulation.thread_governor(); g != nullptr && g->trials() > 0) {
+    const auto all = static_cast<double>(g->steps_on_all());
+    const auto one = static_cast<double>(g->steps_on_one());
+    spdlog::info("  threads: {:.1f} % of steps on {}, {:.1f} % on 1 (chosen by timing both, {} trial(s); last: {:.3g} ms "
+                 "per step on {}, {:.3g} ms on 1)",
+                 100 * all / std::max(1.0, all + one), simulation.threads(), 100 * one / std::max(1.0, all + one),
+                 g->trials(), 1e3 * g->last_all(), simulation.threads(), 1e3 * g->last_one());
+  }
   row("neighbour", t.neighbour);
   row("force", t.force);
   row("gather", t.gather);

@@ -128,7 +128,7 @@ void seed_contacts(dem::System& system, const std::vector<dem::ContactRecord>& r
   dem::restore_contacts(system, fresh);
 }
 
-dem::SimulationOptions simulation_options(const Params& params, int threads) {
+dem::SimulationOptions simulation_options(const Params& params, int threads, bool adapt_threads) {
   dem::SimulationOptions o;
   o.time_step = params.real("time_step");
   if (!(o.time_step >= 0)) throw bad_input("key 'time_step': must not be negative");
@@ -144,6 +144,7 @@ dem::SimulationOptions simulation_options(const Params& params, int threads) {
   if (!(o.max_overlap_ratio > 0)) throw bad_input("key 'max_overlap_ratio': must be positive");
   o.strong_force_ratio = params.real("strong_force_ratio");
   o.threads = threads;
+  o.adapt_threads = adapt_threads;
   return o;
 }
 

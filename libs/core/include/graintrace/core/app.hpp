@@ -1,5 +1,5 @@
 // The command line every program shares (DESIGN.md §8), built on CLI11:
-//   --help --version -i/--input -o/--output --params FILE --set key=value --threads
+//   --help --version -i/--input -o/--output --params FILE --set key=value --threads --fixed-threads
 //   --log-level --log-file --fingerprint --describe-params --check --no-resume
 // run_app parses it, resolves parameters, hashes inputs for provenance, sets up logging and
 // maps errors to exit codes: 0 success, 2 bad input, 3 numerical failure, 4 I/O failure.
@@ -50,6 +50,7 @@ struct AppContext {
   std::vector<std::filesystem::path> inputs;       ///< -i files, in order, all existing
   std::filesystem::path output;                    ///< -o file ("" when not needed)
   int threads = 1;                                 ///< OpenMP threads in use
+  bool adapt_threads = true;                       ///< false with --fixed-threads: every step on all of them
   bool resume = true;                              ///< false with --no-resume: ignore checkpoints
   Provenance provenance;                           ///< to be written into every output
 };

@@ -8,9 +8,11 @@
 #include <graintrace/dem/events.hpp>
 #include <graintrace/dem/servo.hpp>
 #include <graintrace/dem/system.hpp>
+#include <graintrace/dem/thread_governor.hpp>
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace graintrace::dem {
@@ -30,6 +32,9 @@ struct SimulationOptions {
   double skin = 0.2;                  ///< Verlet skin, as a fraction of the mean radius, 1
   double local_damping = 0.0;         ///< Cundall local damping coefficient alpha (0: off), 1
   int threads = 0;                    ///< OpenMP threads; 0: the OpenMP default
+  /// With several threads: step on all of them or on one, whichever is faster now, timed while
+  /// the run goes on (thread_governor.hpp; the bits are the same). false: always all of them.
+  bool adapt_threads = true;
   int reorder_interval = 20;          ///< neighbour rebuilds between spatial reorderings (0: never)
   double max_overlap_ratio = 0.05;    ///< blow-up: overlap / smaller radius above this, 1
   double runaway_energy_factor = 10.0;///< blow-up: kinetic energy above this x (initial energy + boundary work), 1
@@ -106,8 +111,10 @@ class Simulation {
   [[nodiscard]] double neighbour_cutoff() const { return 2.0 * (clusters_ ? max_outer_radius_ : max_radius_) + skin_; }
   /// Row index of the model in the registry.
   [[nodiscard]] std::size_t model_index() const { return model_index_; }
-  /// Threads used.
+  /// Threads the simulation may use (the governor, when adapting, runs some steps on one).
   [[nodiscard]] int threads() const { return threads_; }
+  /// The thread governor (adapt_threads with several threads), else null.
+  [[nodiscard]] const ThreadGovernor* thread_governor() const { return governor_ ? &*governor_ : nullptr; }
   /// Contacts per force-loop step (1: scalar; 2: SSE2 pairs). Results do not depend on it.
   [[nodiscard]] int vector_width() const { return width_; }
   /// True when the scene holds non-sphere shapes (contacts between member spheres).
@@ -156,6 +163,8 @@ class Simulation {
   double dt_ = 0.0;
   double skin_ = 0.0;
   int threads_ = 1;
+  int active_threads_ = 1;            ///< threads of the step being run (threads_, or the governor's choice)
+  std::optional<ThreadGovernor> governor_;
   int width_ = 1;                     ///< contacts per force-loop step (number pack width)
   double body_damping_ratio_ = 0.0;   ///< beta_b of the contact law
   bool started_ = false;

@@ -34,7 +34,8 @@ void apply_contact_law(const Params& params, const std::optional<contact::Contac
 /// the contacts start as first touches of the new model (logged).
 void seed_contacts(dem::System& system, const std::vector<dem::ContactRecord>& records,
                    const std::optional<contact::ContactLaw>& input_law);
-/// Kernel options from the parameters; `threads` from the command line.
-[[nodiscard]] dem::SimulationOptions simulation_options(const Params& params, int threads);
+/// Kernel options from the parameters; `threads` and `adapt_threads` (not --fixed-threads) from the
+/// command line.
+[[nodiscard]] dem::SimulationOptions simulation_options(const Params& params, int threads, bool adapt_threads = true);
 
 }  // namespace graintrace::stages
