@@ -8,8 +8,8 @@
 // - no contact joins two members of one particle;
 // - the kernel's stress sum with member branches corrected to body-centre branches equals the
 //   direct sum over contacts of (x_q - x_p) (x) f (DESIGN.md §3), to 1e-12 relative;
-// - 1 and 2 threads give the same bits; a run captured, restored into a fresh Simulation and
-//   continued gives the same bits as the uninterrupted run (DESIGN.md §4, §6);
+// - 1 and 2 threads give the same bits, and so does a count changing between steps; a run
+//   captured, restored into a fresh Simulation and continued gives the same bits as the uninterrupted run (DESIGN.md §4, §6);
 // - a sphere-only scene never enters the cluster path (Simulation::clusters() false).
 #include "support.hpp"
 
@@ -142,9 +142,11 @@ System cluster_gas(std::int64_t count, std::uint64_t seed, const std::string& mo
   return system;
 }
 
-SimulationOptions gas_options(int threads) {
+SimulationOptions gas_options(int threads, bool governed = false) {
   SimulationOptions o;
   o.threads = threads;
+  o.adapt_threads = governed;  // governed: the count changes between steps, every few steps
+  o.thread_governor = {1, 3, 5, 7, 0.03};
   o.reorder_interval = 2;
   o.local_damping = 0.2;
   o.check_interval = 50;
@@ -213,9 +215,9 @@ TEST(Clusters, ContactsJoinMembersOfDifferentParticlesAndStressUsesBodyCentres) 
 }
 
 TEST(Clusters, SameBitsForOneAndTwoThreads) {
-  auto run = [](int threads) {
+  auto run = [](int threads, bool governed = false) {
     System s = cluster_gas(700, 11);
-    Simulation sim(s, gas_options(threads));
+    Simulation sim(s, gas_options(threads, governed));
     TriaxialServo servo(servo_options(sim.time_step()));
     sim.set_controller(&servo);
     sim.step(600);
@@ -226,6 +228,8 @@ TEST(Clusters, SameBitsForOneAndTwoThreads) {
   const KernelImage one = run(1);
   const KernelImage two = run(2);
   EXPECT_TRUE(differing_entries(one, two).empty());
+  const KernelImage changing = run(2, true);  // the thread governor switching every few steps
+  EXPECT_TRUE(differing_entries(one, changing).empty());
 }
 
 TEST(Clusters, CheckpointResumeGivesTheSameBits) {

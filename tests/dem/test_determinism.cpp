@@ -21,7 +21,9 @@ struct Outcome {
   std::vector<ContactEvent> events;
 };
 
-Outcome run(int threads, bool vector_kernel = true, const std::string& model = "hertz_mindlin") {
+// `governed`: the thread governor on, with trials and runs of a few steps, so the count
+// changes every few steps between `threads` and one (off: every step on `threads`).
+Outcome run(int threads, bool vector_kernel = true, const std::string& model = "hertz_mindlin", bool governed = false) {
   RandomGasOptions gas;
   gas.model = model;
   gas.count = 1100;
@@ -32,6 +34,8 @@ Outcome run(int threads, bool vector_kernel = true, const std::string& model = "
   for (Vec3& v : out.system.particles.velocity) v = Vec3(rng.normal(), rng.normal(), rng.normal()) * 0.05;
   SimulationOptions options;
   options.threads = threads;
+  options.adapt_threads = governed;
+  options.thread_governor = {1, 3, 5, 7, 0.03};
   options.vector_kernel = vector_kernel;
   options.reorder_interval = 2;
   options.local_damping = 0.2;
@@ -42,6 +46,14 @@ Outcome run(int threads, bool vector_kernel = true, const std::string& model = "
   sim.set_observer(&recorder);
   sim.step(2000);
   EXPECT_GT(sim.rebuild_count(), 5);
+  if (governed) {
+    const ThreadGovernor* g = sim.thread_governor();
+    EXPECT_NE(g, nullptr);
+    if (g != nullptr) {  // both counts ran a good share of the steps
+      EXPECT_GT(g->steps_on_one(), 400);
+      EXPECT_GT(g->steps_on_all(), 400);
+    }
+  }
   out.events = recorder.events();
   return out;
 }
@@ -85,3 +97,10 @@ TEST(Determinism, JagerOneAndTwoThreadsBitIdentical) {
 
 // The 2-lane SIMD force path and the scalar path give the same bits (one evaluate over the number type).
 TEST(Determinism, VectorAndScalarForcePathsBitIdentical) { expect_bit_identical(run(1, true), run(1, false)); }
+
+// The thread governor changes the count between steps (to one and back, every few steps here):
+// the bits stay those of one thread, for spheres on both force paths and for jager.
+TEST(Determinism, ThreadCountChangingBetweenStepsBitIdentical) {
+  expect_bit_identical(run(1), run(2, true, "hertz_mindlin", true));
+  expect_bit_identical(run(1, true, "jager"), run(2, true, "jager", true));
+}

@@ -55,7 +55,7 @@ Simulation::Simulation(System& system, SimulationOptions options) : sys_(system)
   }
   threads_ = options_.threads > 0 ? options_.threads : omp_get_max_threads();
   active_threads_ = threads_;
-  if (options_.adapt_threads && threads_ > 1) governor_.emplace(threads_);
+  if (options_.adapt_threads && threads_ > 1) governor_.emplace(threads_, options_.thread_governor);
 #if GRAINTRACE_SIMD_SSE2
   width_ = options_.vector_kernel ? std::min(2, model.max_lanes) : 1;
 #else

@@ -132,10 +132,7 @@ struct JagerModel {
     double i2;
   };
   /// Weights of int_a^b (1, s, s^2) zeta^-1/2 dzeta with s = (zeta - a)/(b - a): j0, w1, w2.
-  static void segment_weights(double a, double b, double& j0, double& w1, double& w2) {
-    segment_weights(a, b, std::sqrt(a), std::sqrt(b), j0, w1, w2);
-  }
-  /// The same, given sa = sqrt(a) and sb = sqrt(b) (a stack's consecutive segments share them).
+  /// sa = sqrt(a) and sb = sqrt(b) are given: a stack's consecutive segments share them.
   static void segment_weights(double a, double b, double sa, double sb, double& j0, double& w1, double& w2) {
     const double d = sb + sa > 0.0 ? (b - a) / (sb + sa) : 0.0;  // sqrt(b) - sqrt(a)
     j0 = 2.0 * d;
@@ -150,9 +147,6 @@ struct JagerModel {
     } else {
       w1 = w2 = 0.0;
     }
-  }
-  [[nodiscard]] static Segment segment(double a, double b, const double pa[2], const double pb[2]) {
-    return segment(a, b, std::sqrt(a), std::sqrt(b), pa, pb);
   }
   [[nodiscard]] static Segment segment(double a, double b, double sa, double sb, const double pa[2],
                                        const double pb[2]) {

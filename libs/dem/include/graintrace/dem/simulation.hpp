@@ -35,6 +35,7 @@ struct SimulationOptions {
   /// With several threads: step on all of them or on one, whichever is faster now, timed while
   /// the run goes on (thread_governor.hpp; the bits are the same). false: always all of them.
   bool adapt_threads = true;
+  ThreadGovernorSettings thread_governor;  ///< its trial and run lengths
   int reorder_interval = 20;          ///< neighbour rebuilds between spatial reorderings (0: never)
   double max_overlap_ratio = 0.05;    ///< blow-up: overlap / smaller radius above this, 1
   double runaway_energy_factor = 10.0;///< blow-up: kinetic energy above this x (initial energy + boundary work), 1
