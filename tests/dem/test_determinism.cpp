@@ -51,7 +51,7 @@ Outcome run(int threads, bool vector_kernel = true, const std::string& model = "
     EXPECT_NE(g, nullptr);
     if (g != nullptr) {  // both counts ran a good share of the steps
       EXPECT_GT(g->steps_on_one(), 400);
-      EXPECT_GT(g->steps_on_all(), 400);
+      EXPECT_GT(g->steps_on_several(), 400);
     }
   }
   out.events = recorder.events();

@@ -1,11 +1,12 @@
 // The thread governor's choices (thread_governor.hpp), fed synthetic step times: it must pick
-// the faster count, prefer one thread within its margin, lengthen its runs while its choice
+// the fastest count, prefer fewer threads within its margin, lengthen its runs while its choice
 // holds, notice a change of load within one run, and leave rebuild steps untimed.
 #include <graintrace/dem/thread_governor.hpp>
 
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <vector>
 
 namespace {
 using graintrace::dem::ThreadGovernor;
@@ -40,8 +41,8 @@ TEST(ThreadGovernor, IdleMachineRunsOnAllThreadsBetweenShortTrials) {
   EXPECT_EQ(g.trials(), 12);
   EXPECT_EQ(on_one, 12 * 12);
   EXPECT_EQ(g.threads(), 2);
-  EXPECT_DOUBLE_EQ(g.last_all(), 0.7e-3);
-  EXPECT_DOUBLE_EQ(g.last_one(), 1.0e-3);
+  EXPECT_DOUBLE_EQ(g.last_mean(0), 0.7e-3);
+  EXPECT_DOUBLE_EQ(g.last_mean(1), 1.0e-3);
 }
 
 TEST(ThreadGovernor, BusyMachineRunsOnOneThread) {
@@ -72,7 +73,7 @@ TEST(ThreadGovernor, RunsLengthenWhileTheChoiceHoldsAndShortenWhenItChanges) {
   busy = true;
   (void)drive(g, 160 + 24, cost);
   EXPECT_EQ(g.threads(), 1);
-  EXPECT_DOUBLE_EQ(g.last_all(), 2.0e-3);
+  EXPECT_DOUBLE_EQ(g.last_mean(0), 2.0e-3);
 }
 
 TEST(ThreadGovernor, RebuildStepsAreNotTimed) {
@@ -80,7 +81,7 @@ TEST(ThreadGovernor, RebuildStepsAreNotTimed) {
   // Every third step "rebuilds" and costs 50 ms on either count; untimed, it must not sway the choice.
   (void)drive(g, 200, [](int t) { return t == 2 ? 0.7e-3 : 1.0e-3; }, [](int k) { return k % 3 == 0; });
   EXPECT_GE(g.trials(), 1);
-  EXPECT_DOUBLE_EQ(g.last_all(), 0.7e-3);
+  EXPECT_DOUBLE_EQ(g.last_mean(0), 0.7e-3);
 }
 
 TEST(ThreadGovernor, OneThreadGivenNeverTrials) {
@@ -89,4 +90,18 @@ TEST(ThreadGovernor, OneThreadGivenNeverTrials) {
   EXPECT_EQ(g.trials(), 0);
   EXPECT_EQ(g.threads(), 1);
   EXPECT_EQ(g.steps_on_one(), 1000);
+}
+
+TEST(ThreadGovernor, ManyThreadsTryTheHalvesAndTakeTheFastest) {
+  ThreadGovernor g(8, small());
+  EXPECT_EQ(g.candidates(), (std::vector<int>{8, 4, 2, 1}));
+  // Beside other work: 8 threads collide, 4 are fastest, 2 are nearly as fast (within 3 %), 1 is slow.
+  auto cost = [](int t) { return t == 8 ? 3.0e-3 : t == 4 ? 1.0e-3 : t == 2 ? 1.02e-3 : 4.0e-3; };
+  (void)drive(g, 4 * 12, cost);  // one trial: 12 steps on each count
+  EXPECT_EQ(g.trials(), 1);
+  EXPECT_EQ(g.threads(), 2);  // within the margin of 4: the fewer threads
+  ThreadGovernor h(7, small());
+  EXPECT_EQ(h.candidates(), (std::vector<int>{7, 4, 2, 1}));
+  (void)drive(h, 4 * 12, [](int t) { return 1.0e-3 * (1.0 + 1.0 / t); });  // more threads, faster
+  EXPECT_EQ(h.threads(), 7);
 }

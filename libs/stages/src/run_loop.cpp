@@ -337,12 +337,15 @@ void log_timing(const dem::Simulation& simulation, std::size_t particles, std::i
                kernel > 0 ? static_cast<double>(steps) * static_cast<double>(particles) / wall_seconds : 0.0,
                simulation.rebuild_count());
   if (const dem::ThreadGovernor* g = simulation.thread_governor(); g != nullptr && g->trials() > 0) {
-    const auto all = static_cast<double>(g->steps_on_all());
+    const auto several = static_cast<double>(g->steps_on_several());
     const auto one = static_cast<double>(g->steps_on_one());
-    spdlog::info("  threads: {:.1f} % of steps on {}, {:.1f} % on 1 (chosen by timing both, {} trial(s); last: {:.3g} ms "
-                 "per step on {}, {:.3g} ms on 1)",
-                 100 * all / std::max(1.0, all + one), simulation.threads(), 100 * one / std::max(1.0, all + one),
-                 g->trials(), 1e3 * g->last_all(), simulation.threads(), 1e3 * g->last_one());
+    std::string last;
+    for (std::size_t k = 0; k < g->candidates().size(); ++k)
+      last += fmt::format("{}{:.3g} ms on {}", k ? ", " : "", 1e3 * g->last_mean(k), g->candidates()[k]);
+    spdlog::info("  threads: {:.1f} % of steps on more than 1, {:.1f} % on 1 (chosen by timing each count, {} "
+                 "trial(s); last, per step: {})",
+                 100 * several / std::max(1.0, several + one), 100 * one / std::max(1.0, several + one), g->trials(),
+                 last);
   }
   row("neighbour", t.neighbour);
   row("force", t.force);
