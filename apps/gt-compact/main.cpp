@@ -11,7 +11,12 @@
 // friction_reduction and the packing, no longer in equilibrium, rearranges into a denser one
 // under the same pressure; the moment its void ratio reaches the target, the law's friction is
 // restored and the packing re-equilibrated. The search is monotone (the packing only gets
-// denser) and one run; the friction it used is recorded in /compaction. A target the packing
+// denser) and one run; the friction it used is recorded in /compaction. A friction stage need
+// not wait for full equilibrium to show where it ends (stage_forecast): once the pressure is on
+// target and the void ratio's fall is slowing, the void ratio it is heading for is extrapolated
+// from its last 2 k_respond checks as a geometric decay (Aitken's delta-squared), and a stage
+// heading above target + tolerance is over at once; a stage heading for the target runs on
+// until the void ratio reaches it or the packing settles, as without the forecast. A target the packing
 // is already below at the law's friction, or above at min_compaction_friction, is out of reach
 // (exit 3).
 #include <graintrace/core/app.hpp>
@@ -42,6 +47,8 @@ struct CompactionSearch {
   std::int64_t changed_at = 0; ///< step of the last friction change
   /// Each settled friction stage: its void ratio and its steps (for the progress forecast).
   std::vector<stages::FrictionStage> settled;
+  /// The void ratio at this stage's last checks, oldest first (the stall test's window).
+  std::vector<double> recent;
 };
 }  // namespace
 
@@ -70,6 +77,10 @@ int main(int argc, char** argv) {
       .real("friction_reduction", 0.8, "1",
             "factor on the compaction friction each time the packing settles above target_void_ratio",
             Range::open(0, 1))
+      .boolean("stage_forecast", true,
+               "end a friction stage as soon as the void ratio it is heading for (extrapolated from its last 10 "
+               "checks) lies above target_void_ratio + void_ratio_tolerance (false: every stage waits for all "
+               "tolerances)")
       .real("min_compaction_friction", 0.005, "1",
             "the lowest compaction friction tried before target_void_ratio is declared out of reach", Range::positive(1))
       .integer("check_interval", 2000, "", "steps between convergence checks and progress lines",
@@ -126,7 +137,7 @@ int main(int argc, char** argv) {
     // target has been reached (law friction restored). Both travel in checkpoints.
     const double target_e = params.real("target_void_ratio");
     const double law_friction = system.law.value("friction");
-    CompactionSearch search{law_friction, target_e <= 0, law_friction, system.step, {}};
+    CompactionSearch search{law_friction, target_e <= 0, law_friction, system.step, {}, {}};
     // Resume from a checkpoint of this very run; write one every checkpoint_minutes.
     stages::Checkpointer checkpoints(context.output, context.provenance, params.real("checkpoint_minutes"), start);
     if (context.resume)
@@ -135,6 +146,7 @@ int main(int argc, char** argv) {
         search.reached = records.integer_attribute("target_reached") != 0;
         search.used_friction = records.real_attribute("used_friction");
         search.changed_at = records.integer_attribute("friction_changed_at");
+        if (records.has_attribute("recent_void_ratio")) search.recent = records.real_list_attribute("recent_void_ratio");
         if (records.has_attribute("settled_void_ratio")) {
           const auto e = records.real_list_attribute("settled_void_ratio");
           const auto n = records.real_list_attribute("settled_steps");
@@ -153,6 +165,7 @@ int main(int argc, char** argv) {
           std::vector<double> e, n;  // the settled stages, for the forecast after a resume
           for (const auto& f : search.settled) e.push_back(f.void_ratio), n.push_back(static_cast<double>(f.steps));
           records.set_attribute("settled_void_ratio", e);
+          records.set_attribute("recent_void_ratio", search.recent);
           records.set_attribute("settled_steps", n);
         });
     };
@@ -162,6 +175,7 @@ int main(int argc, char** argv) {
       system.law.values.at("friction") = mu;
       search.friction = mu;
       search.changed_at = system.step;
+      search.recent.clear();
       progress.convergence().restart(system.step);
     };
     dem::Diagnostics d;
@@ -202,13 +216,15 @@ int main(int argc, char** argv) {
         d = dem::compute_diagnostics(system);
         const double error = std::abs(d.pressure - target) / target;
         const bool load_bearing = d.rattler_count < static_cast<std::int64_t>(system.particles.size());
+        constexpr std::int64_t k_respond = 5;
+        search.recent.push_back(d.void_ratio);
+        if (search.recent.size() > 2 * static_cast<std::size_t>(k_respond) + 1) search.recent.erase(search.recent.begin());
         maybe_checkpoint();
         // No percentage of max_steps: the run ends on convergence, so the line gives the distance
         // of each measure to its tolerance and an ETA extrapolated from them (or none).
         // A packing far from carrying the target (a gas, or collapsing under a lowered friction)
         // starts the decay of its measures afresh.
         if (error > 0.5) progress.convergence().restart(system.step);
-        constexpr std::int64_t k_respond = 5;
         progress.update_converging(
             system.step,
             fmt::format("step {}, p {:.4g} Pa, e {:.4f}, Z {:.2f} (no rattlers), friction {:.3g}",
@@ -222,10 +238,16 @@ int main(int argc, char** argv) {
                                             k_respond * check_interval));
         // A packing gets k_respond check intervals to respond to a lowered friction before it
         // counts as settled under it (in the first ones after the change it may not have moved).
-        if (!(load_bearing && system.step - search.changed_at >= k_respond * check_interval &&
-              error < params.real("pressure_tolerance") &&
-              d.unbalanced_force_ratio < params.real("unbalanced_tolerance") &&
-              d.kinetic_to_elastic < params.real("kinetic_tolerance")))
+        const bool responded = load_bearing && system.step - search.changed_at >= k_respond * check_interval &&
+                               error < params.real("pressure_tolerance");
+        // A stage of the search is over as soon as the void ratio it is heading for lies above the
+        // target's tolerance. The last stage (the law's friction restored) waits for every tolerance.
+        const bool stalled = responded && !search.reached && target_e > 0 && params.boolean("stage_forecast") &&
+                             search.recent.size() == 2 * static_cast<std::size_t>(k_respond) + 1 &&
+                             stages::settling_void_ratio(search.recent) > target_e + params.real("void_ratio_tolerance");
+        if (!(responded && d.unbalanced_force_ratio < params.real("unbalanced_tolerance") &&
+              d.kinetic_to_elastic < params.real("kinetic_tolerance")) &&
+            !stalled)
           continue;
         // Settled at the target pressure under the friction in force.
         search.settled.push_back({d.void_ratio, system.step - search.changed_at});
@@ -240,9 +262,10 @@ int main(int argc, char** argv) {
             converged = true;
             break;
           }
-          spdlog::info("settled at void ratio {:.4f}, within tolerance of the target {:.4f}, at compaction friction "
+          spdlog::info("{} at void ratio {:.4f}, within tolerance of the target {:.4f}, at compaction friction "
                        "{:.4g} (step {}); friction {:.4g} restored, re-equilibrating",
-                       d.void_ratio, target_e, search.friction, system.step - first_step, law_friction);
+                       stalled ? "stalled" : "settled", d.void_ratio, target_e, search.friction,
+                       system.step - first_step, law_friction);
           set_friction(law_friction);
           continue;
         }
@@ -251,9 +274,10 @@ int main(int argc, char** argv) {
               "key 'target_void_ratio' = {:.4g} is out of reach: at compaction friction {:.3g} (key "
               "'min_compaction_friction' = {:.3g}) the packing settles at void ratio {:.4f} under {:.4g} Pa",
               target_e, search.friction, params.real("min_compaction_friction"), d.void_ratio, d.pressure));
-        spdlog::info("settled at void ratio {:.4f} > target {:.4f} with compaction friction {:.4g} (step {}); "
+        spdlog::info("{} at void ratio {:.4f} > target {:.4f} with compaction friction {:.4g} (step {}); "
                      "lowering it to {:.4g}",
-                     d.void_ratio, target_e, search.friction, system.step - first_step,
+                     stalled ? "stalled" : "settled", d.void_ratio, target_e, search.friction,
+                     system.step - first_step,
                      search.friction * params.real("friction_reduction"));
         set_friction(search.friction * params.real("friction_reduction"));
       }

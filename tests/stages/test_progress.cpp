@@ -2,11 +2,13 @@
 // measures themselves (a power-law decay in the steps since the phase began), never a
 // fraction of max_steps; none while a measure is not decreasing. The expected values are the
 // closed-form crossing of each synthetic decay with its tolerance.
+#include <graintrace/core/error.hpp>
 #include <graintrace/stages/run_loop.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -171,4 +173,22 @@ TEST(FrictionSearchOutlook, StageStepsAddPhasesLikeThisOne) {
   EXPECT_NEAR(*graintrace::stages::stage_steps_left(eta, o, 70000), 50000.0 + 10000.0 + 140000.0, 1e-6 * 2e5);
   o.steps_after = std::nullopt;
   EXPECT_FALSE(graintrace::stages::stage_steps_left(eta, o, 70000).has_value());
+}
+
+// gt-compact's stage forecast (run_loop.hpp settling_void_ratio). Source: a geometric decay
+// e_n = e_inf + A r^n is fitted exactly by Aitken's delta-squared on any three equally spaced
+// terms, so on such a sequence the limit comes back to rounding (tolerance 1e-12).
+TEST(SettlingVoidRatio, RecoversTheLimitOfAGeometricDecay) {
+  using graintrace::stages::settling_void_ratio;
+  for (const double r : {0.3, 0.8, 0.97}) {
+    std::vector<double> e;
+    for (int n = 0; n <= 10; ++n) e.push_back(0.5861 + 0.0127 * std::pow(r, n));
+    EXPECT_NEAR(settling_void_ratio(e), 0.5861, 1e-12) << "ratio per check " << r;
+  }
+  // A fall that has stopped heads for its last value; one that is not slowing, for none yet.
+  EXPECT_EQ(settling_void_ratio({0.59, 0.589, 0.589}), 0.589);
+  EXPECT_EQ(settling_void_ratio({0.59, 0.589, 0.5895}), 0.5895);
+  EXPECT_EQ(settling_void_ratio({0.59, 0.589, 0.588}), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(settling_void_ratio({0.59, 0.5895, 0.588}), -std::numeric_limits<double>::infinity());
+  EXPECT_THROW((void)settling_void_ratio({0.59, 0.589}), graintrace::Error);
 }

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 namespace graintrace::stages {
@@ -217,6 +218,17 @@ std::optional<double> stage_steps_left(const ConvergenceEta& convergence, const 
   if (!phase || !outlook.steps_after) return std::nullopt;
   const double phase_length = static_cast<double>(step - convergence.phase_start()) + *phase;
   return *phase + *outlook.steps_after + outlook.like_this_phase * phase_length;
+}
+
+double settling_void_ratio(const std::vector<double>& recent) {
+  if (recent.size() < 3 || recent.size() % 2 == 0)
+    throw bad_input("settling_void_ratio: needs an odd number of void ratios, at least 3");
+  const double first = recent.front(), middle = recent[recent.size() / 2], last = recent.back();
+  const double d1 = first - middle, d2 = middle - last;
+  if (!(d2 > 0)) return last;
+  if (!(d2 < d1)) return -std::numeric_limits<double>::infinity();
+  const double r = d2 / d1;
+  return last - d2 * r / (1 - r);
 }
 
 Outlook friction_search_outlook(const std::vector<FrictionStage>& settled, bool reached, std::int64_t changed_at,

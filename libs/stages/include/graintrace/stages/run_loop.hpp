@@ -106,6 +106,13 @@ struct FrictionStage {
                                               std::int64_t changed_at, double void_ratio, double target,
                                               double tolerance, std::int64_t step, std::int64_t response_steps);
 
+/// The void ratio a friction stage is heading for, from its void ratio at 2 k + 1 equally
+/// spaced checks (oldest first, k >= 1): a geometric decay e_n = e_inf + A r^n fitted to the
+/// first, middle and last (Aitken's delta-squared: e_inf = e_last - d2 r / (1 - r), d1 and d2
+/// the drops over the two halves, r = d2 / d1). A stage whose fall has stopped (d2 <= 0) is
+/// heading for its last value; one whose fall is not slowing (d2 >= d1) for no value yet: -inf.
+[[nodiscard]] double settling_void_ratio(const std::vector<double>& recent);
+
 /// Steps left in the phase: the convergence forecast, but not before outlook.earliest_end.
 [[nodiscard]] std::optional<double> phase_steps_left(const ConvergenceEta& convergence, const Outlook& outlook,
                                                      std::int64_t step);
