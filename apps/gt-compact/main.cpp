@@ -242,14 +242,15 @@ int main(int argc, char** argv) {
                                error < params.real("pressure_tolerance");
         // A stage of the search is over as soon as the void ratio it is heading for lies above the
         // target's tolerance. The last stage (the law's friction restored) waits for every tolerance.
-        const bool stalled = responded && !search.reached && target_e > 0 && params.boolean("stage_forecast") &&
-                             search.recent.size() == 2 * static_cast<std::size_t>(k_respond) + 1 &&
-                             stages::settling_void_ratio(search.recent) > target_e + params.real("void_ratio_tolerance");
-        if (!(responded && d.unbalanced_force_ratio < params.real("unbalanced_tolerance") &&
-              d.kinetic_to_elastic < params.real("kinetic_tolerance")) &&
-            !stalled)
-          continue;
-        // Settled at the target pressure under the friction in force.
+        const bool settled = responded && d.unbalanced_force_ratio < params.real("unbalanced_tolerance") &&
+                             d.kinetic_to_elastic < params.real("kinetic_tolerance");
+        const double heading = responded && !search.reached && target_e > 0 && params.boolean("stage_forecast") &&
+                                       search.recent.size() == 2 * static_cast<std::size_t>(k_respond) + 1
+                                   ? stages::settling_void_ratio(search.recent)
+                                   : -std::numeric_limits<double>::infinity();
+        const bool forecast = !settled && heading > target_e + params.real("void_ratio_tolerance");
+        if (!settled && !forecast) continue;
+        // Settled at the target pressure under the friction in force, or heading above the target there.
         search.settled.push_back({d.void_ratio, system.step - search.changed_at});
         if (search.reached) {
           converged = true;
@@ -262,23 +263,28 @@ int main(int argc, char** argv) {
             converged = true;
             break;
           }
-          spdlog::info("{} at void ratio {:.4f}, within tolerance of the target {:.4f}, at compaction friction "
+          spdlog::info("settled at void ratio {:.4f}, within tolerance of the target {:.4f}, at compaction friction "
                        "{:.4g} (step {}); friction {:.4g} restored, re-equilibrating",
-                       stalled ? "stalled" : "settled", d.void_ratio, target_e, search.friction,
-                       system.step - first_step, law_friction);
+                       d.void_ratio, target_e, search.friction, system.step - first_step, law_friction);
           set_friction(law_friction);
           continue;
         }
         if (search.friction * params.real("friction_reduction") < params.real("min_compaction_friction"))
           throw numerical_failure(fmt::format(
               "key 'target_void_ratio' = {:.4g} is out of reach: at compaction friction {:.3g} (key "
-              "'min_compaction_friction' = {:.3g}) the packing settles at void ratio {:.4f} under {:.4g} Pa",
-              target_e, search.friction, params.real("min_compaction_friction"), d.void_ratio, d.pressure));
-        spdlog::info("{} at void ratio {:.4f} > target {:.4f} with compaction friction {:.4g} (step {}); "
-                     "lowering it to {:.4g}",
-                     stalled ? "stalled" : "settled", d.void_ratio, target_e, search.friction,
-                     system.step - first_step,
-                     search.friction * params.real("friction_reduction"));
+              "'min_compaction_friction' = {:.3g}) the packing {} void ratio {:.4f} under {:.4g} Pa",
+              target_e, search.friction, params.real("min_compaction_friction"),
+              settled ? "settles at" : "is heading for", settled ? d.void_ratio : heading, d.pressure));
+        if (settled)
+          spdlog::info("settled at void ratio {:.4f} > target {:.4f} with compaction friction {:.4g} (step {}); "
+                       "lowering it to {:.4g}",
+                       d.void_ratio, target_e, search.friction, system.step - first_step,
+                       search.friction * params.real("friction_reduction"));
+        else
+          spdlog::info("heading for void ratio {:.4f} (now {:.4f}) > target {:.4f} + tolerance with compaction "
+                       "friction {:.4g} (step {}); lowering it to {:.4g}",
+                       heading, d.void_ratio, target_e, search.friction, system.step - first_step,
+                       search.friction * params.real("friction_reduction"));
         set_friction(search.friction * params.real("friction_reduction"));
       }
     }
