@@ -11,14 +11,16 @@
 // friction_reduction and the packing, no longer in equilibrium, rearranges into a denser one
 // under the same pressure; the moment its void ratio reaches the target, the law's friction is
 // restored and the packing re-equilibrated. The search is monotone (the packing only gets
-// denser) and one run; the friction it used is recorded in /compaction. A friction stage need
-// not wait for full equilibrium to show where it ends (stage_forecast): once the pressure is on
-// target and the void ratio's fall is slowing, the void ratio it is heading for is extrapolated
-// from its last 2 k_respond checks as a geometric decay (Aitken's delta-squared), and a stage
-// heading above target + tolerance is over at once; a stage heading for the target runs on
-// until the void ratio reaches it or the packing settles, as without the forecast. A target the packing
+// denser) and one run; the friction it used is recorded in /compaction. A target the packing
 // is already below at the law's friction, or above at min_compaction_friction, is out of reach
 // (exit 3).
+//
+// A friction stage need not wait for full equilibrium to show where it ends (stage_forecast):
+// once the pressure is on target and the void ratio's fall is slowing, the void ratio it is
+// heading for is extrapolated from its last 2 k_respond checks as a geometric decay (Aitken's
+// delta-squared, stages::settling_void_ratio), and a stage heading above target + tolerance is
+// over at once; a stage heading for the target runs on until the void ratio reaches it or the
+// packing settles, as without the forecast.
 #include <graintrace/core/app.hpp>
 #include <graintrace/core/error.hpp>
 #include <graintrace/dem/diagnostics.hpp>
@@ -47,7 +49,7 @@ struct CompactionSearch {
   std::int64_t changed_at = 0; ///< step of the last friction change
   /// Each settled friction stage: its void ratio and its steps (for the progress forecast).
   std::vector<stages::FrictionStage> settled;
-  /// The void ratio at this stage's last checks, oldest first (the stall test's window).
+  /// The void ratio at this stage's last checks, oldest first (the stage forecast's window).
   std::vector<double> recent;
 };
 }  // namespace
@@ -146,7 +148,8 @@ int main(int argc, char** argv) {
         search.reached = records.integer_attribute("target_reached") != 0;
         search.used_friction = records.real_attribute("used_friction");
         search.changed_at = records.integer_attribute("friction_changed_at");
-        if (records.has_attribute("recent_void_ratio")) search.recent = records.real_list_attribute("recent_void_ratio");
+        if (records.has_attribute("recent_void_ratio"))
+          search.recent = records.real_list_attribute("recent_void_ratio");
         if (records.has_attribute("settled_void_ratio")) {
           const auto e = records.real_list_attribute("settled_void_ratio");
           const auto n = records.real_list_attribute("settled_steps");
@@ -217,8 +220,9 @@ int main(int argc, char** argv) {
         const double error = std::abs(d.pressure - target) / target;
         const bool load_bearing = d.rattler_count < static_cast<std::int64_t>(system.particles.size());
         constexpr std::int64_t k_respond = 5;
+        constexpr std::size_t k_window = 2 * static_cast<std::size_t>(k_respond) + 1;  // checks the forecast fits
         search.recent.push_back(d.void_ratio);
-        if (search.recent.size() > 2 * static_cast<std::size_t>(k_respond) + 1) search.recent.erase(search.recent.begin());
+        if (search.recent.size() > k_window) search.recent.erase(search.recent.begin());
         maybe_checkpoint();
         // No percentage of max_steps: the run ends on convergence, so the line gives the distance
         // of each measure to its tolerance and an ETA extrapolated from them (or none).
@@ -245,7 +249,7 @@ int main(int argc, char** argv) {
         const bool settled = responded && d.unbalanced_force_ratio < params.real("unbalanced_tolerance") &&
                              d.kinetic_to_elastic < params.real("kinetic_tolerance");
         const double heading = responded && !search.reached && target_e > 0 && params.boolean("stage_forecast") &&
-                                       search.recent.size() == 2 * static_cast<std::size_t>(k_respond) + 1
+                                       search.recent.size() == k_window
                                    ? stages::settling_void_ratio(search.recent)
                                    : -std::numeric_limits<double>::infinity();
         const bool forecast = !settled && heading > target_e + params.real("void_ratio_tolerance");

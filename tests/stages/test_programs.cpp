@@ -359,18 +359,18 @@ TEST(Programs, CompactionReachesATargetVoidRatioByLoweringFriction) {
 // lies above the target's tolerance (stage_forecast), instead of waiting for every tolerance;
 // the last stage, under the law's friction, still waits for all of them. Same target, same
 // tolerance, fewer steps: the step counter of the two states (/simulation step) says how many.
-TEST(Programs, CompactionStagesEndOnceTheVoidRatioStallsAndStillReachTheTarget) {
+TEST(Programs, CompactionStagesEndOnTheirForecastAndStillReachTheTarget) {
   const double target = void_ratio_of(compacted()) - 0.012;
   const std::string args = "gt-compact -i " + compacted_packing() + " --threads 1 --set target_void_ratio=" +
                            std::to_string(target);
-  ASSERT_EQ(run(args + " -o c_stall.h5").exit_code, 0);
+  ASSERT_EQ(run(args + " -o c_forecast.h5").exit_code, 0);
   ASSERT_EQ(run(args + " -o c_full.h5 --set stage_forecast=false").exit_code, 0);
   auto steps_of = [](const std::string& state) {
     const io::File file = io::open_checked((work_dir() / state).string(), {"graintrace.state"});
     return file.root().open_group("simulation").integer_attribute("step");
   };
-  EXPECT_LT(steps_of("c_stall.h5"), steps_of("c_full.h5"));
-  for (const std::string state : {"c_stall.h5", "c_full.h5"}) {
+  EXPECT_LT(steps_of("c_forecast.h5"), steps_of("c_full.h5"));
+  for (const std::string state : {"c_forecast.h5", "c_full.h5"}) {
     EXPECT_NEAR(void_ratio_of(state), target, 0.003) << state << ": key void_ratio_tolerance's default";
     const io::File file = io::open_checked((work_dir() / state).string(), {"graintrace.state"});
     EXPECT_EQ(law_value(file.root(), "friction"), 0.6) << state;
