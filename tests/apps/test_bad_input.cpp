@@ -144,8 +144,10 @@ TEST(GoodInput, CsvSceneAndLammpsRoundTripThroughThePrograms) {
 }
 
 // Every stage program waits passively at OpenMP barriers unless told otherwise (libs/core
-// app.cpp: spinning threads on a shared machine made 2 threads 7x slower than 1): started
-// without OMP_WAIT_POLICY it runs with passive, and a value the user set is kept.
+// app.cpp: spinning threads on a shared machine made 2 threads 7x slower than 1), after a
+// short spin of 2000 rounds: started without OMP_WAIT_POLICY it runs with passive and
+// GOMP_SPINCOUNT=2000, a spin count the user set is kept, and so is a policy the user set
+// (with no spin count added).
 TEST(GoodInput, StagesWaitPassivelyAtOpenMpBarriersUnlessToldOtherwise) {
   auto policy = [](const std::string& environment) {
     const auto err = work_dir() / "policy.txt";
@@ -158,8 +160,10 @@ TEST(GoodInput, StagesWaitPassivelyAtOpenMpBarriersUnlessToldOtherwise) {
     fs::remove(work_dir() / "policy.h5");
     return text.str();
   };
-  const std::string unset = policy("env -u OMP_WAIT_POLICY");
-  EXPECT_NE(unset.find("OMP_WAIT_POLICY=passive"), std::string::npos) << unset;
-  const std::string active = policy("env OMP_WAIT_POLICY=active");
-  EXPECT_NE(active.find("OMP_WAIT_POLICY=active"), std::string::npos) << active;
+  const std::string unset = policy("env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT");
+  EXPECT_NE(unset.find("OMP_WAIT_POLICY=passive, GOMP_SPINCOUNT=2000"), std::string::npos) << unset;
+  const std::string spin = policy("env -u OMP_WAIT_POLICY GOMP_SPINCOUNT=0");
+  EXPECT_NE(spin.find("OMP_WAIT_POLICY=passive, GOMP_SPINCOUNT=0"), std::string::npos) << spin;
+  const std::string active = policy("env -u GOMP_SPINCOUNT OMP_WAIT_POLICY=active");
+  EXPECT_NE(active.find("OMP_WAIT_POLICY=active, GOMP_SPINCOUNT=(unset)"), std::string::npos) << active;
 }

@@ -275,10 +275,12 @@ TEST(Lammps, FrictionlessAgreesWithTriaxToOneInAMillionOverTheFirst2000Steps) {
   EXPECT_LT(w.p, 1e-6);
   EXPECT_LT(w.q, 1e-6);
   EXPECT_LT(w.z, 1e-6);
-  // The loading moved the packing: the comparison is not of two copies of the input.
-  EXPECT_GT(std::abs(a.p[20] - a.p[0]), 1e-3 * a.p[0]);
+  // The loading moved the packing: the comparison is not of two copies of the input. (The
+  // deviator, not p: both servos hold p at its target, so how far p strays by step 2000 is a
+  // fluctuation, 6 Pa or 100 Pa depending on the last bits of the state.)
   EXPECT_GT(std::abs(a.q[20] - a.q[0]), 1e-3 * a.p[0]);
-  std::cout << "friction 0, first 2000 steps: max |dp|/p " << w.p << ", |dq|/p " << w.q << ", |dZ|/Z " << w.z << "\n";
+  std::cout << "friction 0, first 2000 steps: max |dp|/p " << w.p << ", |dq|/p " << w.q << ", |dZ|/Z " << w.z
+            << "; q moved by " << std::abs(a.q[20] - a.q[0]) / a.p[0] << " p\n";
 }
 
 // Contact damping mapped one for one (gt-lammps: damping tsuji with the restitution whose

@@ -60,17 +60,23 @@ void check_paths(const std::vector<std::filesystem::path>& inputs, const std::fi
                       " (same file); refusing to overwrite an input");
 }
 
-// OpenMP (libgomp) reads OMP_WAIT_POLICY when it is loaded, before main. Its default spins at
-// every barrier, and a spinning thread that shares its core with another busy process makes
-// each of the engine's barriers wait for the scheduler: with one other busy process on this
-// 2-core machine, 2 threads ran the paper scene 7x slower than 1, where passive waiting ran
-// as fast as 1 thread; on an idle machine the two policies are within noise (bench/results/
-// 2026-12-16-openmp-waiting.md). So a program started without the variable sets it to
-// passive and replaces itself once (exec: same pid, same arguments); a value the user set is
-// kept. If the exec fails the program goes on as started.
+// OpenMP (libgomp) reads OMP_WAIT_POLICY and GOMP_SPINCOUNT when it is loaded, before main.
+// Its default spins at every barrier for about 300 000 rounds, and a spinning thread that
+// shares its core with another busy process makes each of the engine's barriers wait for the
+// scheduler: with one other busy process on this 2-core machine, 2 threads ran the paper scene
+// 7x slower than 1, where passive waiting ran as fast as 1 thread (bench/results/
+// 2026-12-16-openmp-waiting.md). Fully passive waiting (spin count 0) costs a futex wake-up of
+// tens of microseconds at each of a step's parallel regions; 2000 rounds (a few tens of
+// microseconds) bridge the gaps between the regions of one step, which made the paper scene
+// 5 % faster on two idle threads and changed nothing under load, where the thread governor
+// runs one thread and the other sleeps (2026-12-25-two-thread-losses.md). So a program started
+// without OMP_WAIT_POLICY sets it to passive, and GOMP_SPINCOUNT to 2000 unless the user set
+// it, and replaces itself once (exec: same pid, same arguments); values the user set are kept.
+// If the exec fails the program goes on as started.
 void prefer_passive_openmp_waiting(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
   if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
+  if (setenv("GOMP_SPINCOUNT", "2000", 0) != 0) return;
   execv("/proc/self/exe", argv);
 }
 
@@ -149,8 +155,12 @@ int run_app(int argc, char** argv, const AppSpec& spec, const std::function<void
     if (threads > 0) omp_set_num_threads(threads);
     context.threads = omp_get_max_threads();
     context.adapt_threads = !fixed_threads;
-    spdlog::debug("OpenMP: {} thread(s), OMP_WAIT_POLICY={}", context.threads,
-                  std::getenv("OMP_WAIT_POLICY") != nullptr ? std::getenv("OMP_WAIT_POLICY") : "(unset)");
+    auto environment = [](const char* name) {
+      const char* value = std::getenv(name);
+      return std::string(value != nullptr ? value : "(unset)");
+    };
+    spdlog::debug("OpenMP: {} thread(s), OMP_WAIT_POLICY={}, GOMP_SPINCOUNT={}", context.threads,
+                  environment("OMP_WAIT_POLICY"), environment("GOMP_SPINCOUNT"));
     Provenance& prov = context.provenance;
     prov.program = spec.name;
     prov.version = version();

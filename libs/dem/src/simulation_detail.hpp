@@ -14,7 +14,11 @@
 
 namespace graintrace::dem::detail {
 
-inline constexpr std::size_t k_pair_chunk = 1024;  ///< pairs per reduction chunk
+/// Pairs per reduction chunk. The threads split the force loop at chunk boundaries, so a chunk
+/// is the grain of their balance: 1024 left the paper scene's 23 chunks split 12 to 11 (about
+/// 14 % more work on one thread); 256 (91 chunks) balances within about 2 % and made two
+/// threads 3 % faster (bench/results/2026-12-25-two-thread-losses.md).
+inline constexpr std::size_t k_pair_chunk = 256;
 inline constexpr std::size_t k_body_chunk = 512;   ///< bodies per reduction chunk
 
 /// Constants of a listed pair, computed at each neighbour build from the bodies' radii and masses.
