@@ -16,7 +16,7 @@ namespace graintrace::dem::detail {
 
 /// Pairs per reduction chunk. The threads split the force loop at chunk boundaries, so a chunk
 /// is the grain of their balance: 1024 left the paper scene's 23 chunks split 12 to 11 (about
-/// 14 % more work on one thread); 256 (91 chunks) balances within about 2 % and made two
+/// 15 % more work on one thread); 256 (91 chunks) balances within about 2 % and made two
 /// threads 3 % faster (bench/results/2026-12-25-two-thread-losses.md).
 inline constexpr std::size_t k_pair_chunk = 256;
 inline constexpr std::size_t k_body_chunk = 512;   ///< bodies per reduction chunk
