@@ -16,8 +16,9 @@ import subprocess
 import sys
 
 
-def dataset(path, name):
-    text = subprocess.run(["h5dump", "-y", "-w", "0", "-m", "%.17g", "-d", name, path],
+def dataset(path, name, kind="-d"):
+    """The values of dataset `name` (kind "-a": of attribute `name`) as floats."""
+    text = subprocess.run(["h5dump", "-y", "-w", "0", "-m", "%.17g", kind, name, path],
                           check=True, capture_output=True, text=True).stdout
     body = text[text.index("DATA {") + 6:]
     body = body[:body.index("}")]
