@@ -17,7 +17,7 @@
 //
 // A friction stage need not wait for full equilibrium to show where it ends (stage_forecast):
 // once the pressure is on target and the void ratio's fall is slowing, the void ratio it is
-// heading for is extrapolated from its last 2 k_respond checks as a geometric decay (Aitken's
+// heading for is extrapolated from its last 2 k_respond + 1 checks as a geometric decay (Aitken's
 // delta-squared, stages::settling_void_ratio), and a stage heading above target + tolerance is
 // over at once; a stage heading for the target runs on until the void ratio reaches it or the
 // packing settles, as without the forecast.

@@ -279,6 +279,7 @@ TEST(Lammps, FrictionlessAgreesWithTriaxToOneInAMillionOverTheFirst2000Steps) {
   // deviator, not p: both servos hold p at its target, so how far p strays by step 2000 is a
   // fluctuation, 6 Pa or 100 Pa depending on the last bits of the state.)
   EXPECT_GT(std::abs(a.q[20] - a.q[0]), 1e-3 * a.p[0]);
+  EXPECT_LT(std::abs(a.p[20] - a.p[0]), 1e-2 * a.p[0]);  // and the servo held p
   std::cout << "friction 0, first 2000 steps: max |dp|/p " << w.p << ", |dq|/p " << w.q << ", |dZ|/Z " << w.z
             << "; q moved by " << std::abs(a.q[20] - a.q[0]) / a.p[0] << " p\n";
 }
