@@ -51,7 +51,10 @@ void declare_triaxial_loading_params(ParamTable& table) {
             "at 3e-4 peaked at 3.09e-4)",
             Range::positive(1))
       .real("axial_strain_rate", 0.0, "s-1", "|L11| given directly (0: from inertial_number)", Range::non_negative(1e3))
-      .real("final_strain", 0.46, "1", "stop at this -eps11 (paper: about 0.46)", Range::open(0, 1))
+      .real("final_strain", 0.46, "1",
+            "stop at this -eps11, counted from the input state: a continuation loads this much further "
+            "(paper: about 0.46)",
+            Range::open(0, 1))
       .real("relaxation_time", 2.0e-6, "s", "servo: time over which the p error is removed", Range::positive())
       .real("max_lateral_rate", 100.0, "s-1", "servo: bound on the feedback part of L22 = L33", Range::positive())
       .real("bound_inertial_number", 3.0e-4, "1", "quasi-static check: max I (paper: < 3e-4)", Range::positive())
